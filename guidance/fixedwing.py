@@ -192,7 +192,7 @@ class MissParams:
     k_per_s: float = 0.5
     c_pt: float = 2.0
     c2: float = 10.0  # s^4/m: the weight of V_d in h^d = h - c2 V_d
-    buffer_m: float = 1.0
+    buffer_m: float = 2.0
     min_miss_m: float = 1.0
     n_sides: int = 24
 

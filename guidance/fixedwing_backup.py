@@ -106,7 +106,9 @@ class InputSet:
             else:
                 t_lo = mid
         out = InputSet(self.lo, self.hi, self.rows)
-        out._A, out._b = A, lowered(t_hi)
+        # a little beyond the smallest lowering: a small but full-dimensional set around the input that violates
+        # the worst row least (the exact enumerations need some interior)
+        out._A, out._b = A, lowered(t_hi * (1.0 + 1e-3) + 1e-6 * (1.0 + float(np.max(np.abs(b)))))
         return out
 
 
@@ -187,10 +189,11 @@ def fixedwing_step(qp: SafetyQP, barrier: FixedWingBarrier, u_d: Vec3, rows: lis
         return u_s, status
     U = InputSet(lo, hi, list(hard))
     s = urgent_side(barrier, rows, u_d)
-    if s is None:  # no threat: the envelope rows themselves conflict; the closest input that does its best
+    if s is None:  # no threat: the envelope rows themselves conflict. Envelope recovery: the input that
+        # violates the worst envelope row least (relaxed() shrinks U around it), never the box clip of u_d
         Ur = U.relaxed()
         u = project_onto_polytope(np.asarray(u_d, float), Ur.A, Ur.b)
-        if u is None:  # cannot happen for a relaxed (box-derived) set; keep the QP's fallback then
-            return u_s, status
+        if u is None:  # the enumeration's tolerance missed the small set: its vertices' centroid is inside it
+            u = Ur.vertices.mean(axis=0)
         return (float(u[0]), float(u[1]), float(u[2])), QPStatus.BACKUP
     return backup_input(U, R, s, u_d), QPStatus.BACKUP

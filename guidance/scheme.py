@@ -40,7 +40,7 @@ class FixedWingParams:
     k_per_s: float = 0.5
     c_pt: float = 2.0
     c2_s4pm: float = 10.0
-    buffer_m: float = 1.0
+    buffer_m: float = 2.0
     k_theta_per_s: float = 0.5
     flight_path_fraction: float = 0.8
     thrust_weight: float = 10.0

@@ -347,7 +347,7 @@ class FixedWingCfg(Strict):
     k_per_s: PositiveFloat = 0.5  # barrier rate far from the encounter
     c_pt: Annotated[float, Field(ge=0)] = 2.0  # prescribed-time term: the deficit closes before the encounter
     c2_s4pm: PositiveFloat = 10.0  # weight of V_d in h^d = h - c2 V_d (PTDO robustness)
-    buffer_m: Annotated[float, Field(ge=0)] = 1.0  # extra predicted miss beyond r_j + r_s
+    buffer_m: Annotated[float, Field(ge=0)] = 2.0  # extra predicted miss beyond r_j + r_s
     k_theta_per_s: PositiveFloat = 0.5  # flight-path-angle barrier rate
     flight_path_fraction: Annotated[float, Field(gt=0, le=1)] = 0.8  # of the sustainable climb/dive angles
     thrust_weight: PositiveFloat = 10.0  # QP cost of a thrust change relative to a lift change (avoid by lift)
