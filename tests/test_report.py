@@ -413,6 +413,19 @@ def test_fig7_shows_lambda2(tmp_path, drawn):
     assert r"$\lambda_{2,u}$" in labels and r"$\lambda_{2,l}$" in labels and r"$\lambda_{1,u}$" in labels
 
 
+def test_fig8_states_the_measured_estimation_error(tmp_path, drawn):
+    """Fig. 8's title carries the summary's RMS and max ||d - dhat|| after Tc; without them, no such line."""
+    df = make_frame()
+    summary = make_summary(df)
+    summary.update(rms_d_error_after_Tc_mps2=1.17, max_d_error_after_Tc_mps2=3.71)
+    figures.write_run_figures(tmp_path, df=df, summary=summary)
+    title = drawn["fig08_disturbance.png"]._suptitle.get_text()
+    assert "RMS 1.2" in title and "max 3.7" in title, title
+    summary.pop("rms_d_error_after_Tc_mps2")
+    figures.write_run_figures(tmp_path, df=df, summary=summary)
+    assert "RMS" not in drawn["fig08_disturbance.png"]._suptitle.get_text()
+
+
 def test_keep_out_swatch_visible_and_t_f_labelled(tmp_path, drawn):
     df = make_frame()
     figures.write_run_figures(tmp_path, df=df, summary=make_summary(df))

@@ -8,6 +8,7 @@ Every legend sits outside the axes, so none covers data.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -141,11 +142,12 @@ Series = list[tuple[str, str, dict]]
 
 
 def _per_axis_figure(run_dir: Path, df: pd.DataFrame, summary: Summary, name: str, what: str,
-                     columns: list[tuple[Series, str]], show_tc: bool = False) -> Path | None:
+                     columns: list[tuple[Series, str]], show_tc: bool = False, note: str = "") -> Path | None:
     """Three stacked rows (x, y, z) and one column per ``(series, y label)`` group; each series
     ``(column prefix, label, style)`` is drawn where present.
 
-    ``show_tc`` marks the observer's convergence time T_c, relevant to estimate plots only.
+    ``show_tc`` marks the observer's convergence time T_c, relevant to estimate plots only; ``note`` is a
+    second title line.
     """
     columns = [(series, ylabel) for series, ylabel in columns
                if any(f"{pre}{a}" in df.columns for pre, _, _ in series for a in st.AXES)]
@@ -164,7 +166,7 @@ def _per_axis_figure(run_dir: Path, df: pd.DataFrame, summary: Summary, name: st
                 st.vline(ax, _tc(summary), label="$T_c$ (observer convergence time)")
             ax.set_ylabel(ylabel.format(a=a))
         axes[-1, c].set_xlabel("t (s)")
-    fig.suptitle(_title(summary, what), fontsize=10)
+    fig.suptitle(_title(summary, what) + (f"\n{note}" if note else ""), fontsize=10)
     st.figure_legend(fig)
     return st.save(fig, run_dir / name)
 
@@ -183,8 +185,13 @@ def fig_disturbance(run_dir: Path, df: pd.DataFrame, summary: Summary) -> Path |
     """Fig 8: true lumped disturbance d and the active observer's estimate dhat per axis."""
     series = [("d_", "$d$", {"color": "k", "lw": 1.4}),
               ("dhat_", r"$\hat d$", {"color": "tab:orange", "lw": 1.2, "ls": "--"})]
+    note = ""
+    rms, peak = summary.get("rms_d_error_after_Tc_mps2"), summary.get("max_d_error_after_Tc_mps2")
+    if isinstance(rms, int | float) and isinstance(peak, int | float) and math.isfinite(rms):
+        # the measured figure, so a reader of the plot alone sees how far the estimate is from the truth
+        note = rf"$\|d-\hat d\|$ after $T_c$: RMS {rms:.2g} m/s$^2$, max {peak:.2g} m/s$^2$"
     return _per_axis_figure(run_dir, df, summary, "fig08_disturbance.png", "Disturbance and estimate",
-                            [(series, r"$d_{a}$ (m/s$^2$)")], show_tc=True)
+                            [(series, r"$d_{a}$ (m/s$^2$)")], show_tc=True, note=note)
 
 
 # ----------------------------------------------------------------------------- Fig 11
