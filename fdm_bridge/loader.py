@@ -1,7 +1,8 @@
 """Create a JSBSim FDM with safewing's own sw110 airframe, from the project folder only.
 
 The JSBSim root directory is the repository root (found relative to this file), which holds
-``aircraft/sw110/sw110.xml`` and ``engine/sw110_motor.xml``, ``engine/sw110_prop.xml``. The
+``aircraft/sw110/sw110.xml`` and ``engine/sw110_motor.xml``, ``engine/sw110_prop.xml``; a run with
+sensor figures of its own loads from a temporary root that links to those files (:func:`make_fdm`). The
 aircraft and engines bundled with the jsbsim wheel are never used.
 
 Rules this module enforces (facts measured on JSBSim 1.3.3):
@@ -11,6 +12,9 @@ Rules this module enforces (facts measured on JSBSim 1.3.3):
 * ``load_model`` returns False instead of raising; we raise :class:`AirframeLoadError`.
 * ``load_model`` is called exactly once per ``FGFDMExec`` (a second call corrupts the
   instance), so the only way to get an FDM here is :func:`make_fdm`, one per run.
+* JSBSim parses every file of the model inside ``load_model`` and reads none afterwards (measured: a run
+  loaded from a temporary root flies on after the root is deleted), so a run's own sensors file
+  (:func:`make_fdm` with ``sensors_xml``) lives only in a temporary root for the load.
 * The time step must be set BEFORE ``load_model``: every flight-control component (PID
   integrators, lag and washout filters, actuator lags and rate limits, sensor lags and delays)
   takes its dt from the FDM when it is built and never updates it. Loaded at the default
@@ -21,6 +25,8 @@ Rules this module enforces (facts measured on JSBSim 1.3.3):
 from __future__ import annotations
 
 import os
+import shutil
+import tempfile
 from pathlib import Path
 
 import jsbsim
@@ -31,10 +37,13 @@ PROJECT_ROOT: Path = Path(__file__).resolve().parent.parent
 #: Name of safewing's airframe (``aircraft/<name>/<name>.xml``).
 AIRCRAFT_NAME: str = "sw110"
 
+#: The generated sensors systems file (``fdm_bridge.sensor_xml``), relative to :data:`PROJECT_ROOT`.
+SENSORS_FILE: str = f"aircraft/{AIRCRAFT_NAME}/systems/sw110_sensors.xml"
+
 #: Files the airframe needs, relative to :data:`PROJECT_ROOT`.
 AIRFRAME_FILES: tuple[str, ...] = (
     f"aircraft/{AIRCRAFT_NAME}/{AIRCRAFT_NAME}.xml",
-    f"aircraft/{AIRCRAFT_NAME}/systems/sw110_sensors.xml",
+    SENSORS_FILE,
     f"aircraft/{AIRCRAFT_NAME}/systems/sw110_inner_loops.xml",
     "engine/sw110_motor.xml",
     "engine/sw110_prop.xml",
@@ -57,20 +66,51 @@ def _check_files_present(root: Path) -> None:
             raise AirframeLoadError(f"airframe file missing: {root / rel_path}")
 
 
-def make_fdm(dt_s: float = 1.0 / 120.0) -> jsbsim.FGFDMExec:
+def make_fdm(dt_s: float = 1.0 / 120.0, sensors_xml: str | None = None) -> jsbsim.FGFDMExec:
     """Return a new FGFDMExec with the sw110 loaded from the project folder.
 
     Args:
         dt_s: integration time step in seconds (> 0). 1/120 s is the project default.
+        sensors_xml: None = the committed sensors file. Otherwise the text of a sensors systems file for
+            this run only (``fdm_bridge.sensor_xml.run_sensors_xml``): the model is loaded from a new
+            temporary root (:func:`staged_root`) holding it in place of the committed file, and the root is
+            deleted once JSBSim has parsed it. One root per call, never inside the repository, so runs in
+            parallel processes cannot see each other's files.
 
     Raises:
-        ValueError: ``dt_s`` is not a positive finite number.
+        ValueError: ``dt_s`` is not a positive finite time step in s.
         AirframeLoadError: a file is missing, JSBSim refused the model, or the model was
-            resolved outside the project folder.
+            resolved outside the project folder (or the run's temporary root).
     """
     if not (dt_s > 0.0 and dt_s < float("inf")):
         raise ValueError(f"dt_s must be a positive finite time step in s, got {dt_s!r}")
-    root = PROJECT_ROOT
+    if sensors_xml is None:
+        return _load(PROJECT_ROOT, dt_s)
+    root = Path(tempfile.mkdtemp(prefix="safewing-fdm-"))
+    try:
+        staged_root(root, sensors_xml)
+        return _load(root, dt_s)
+    finally:
+        shutil.rmtree(root, ignore_errors=True)
+
+
+def staged_root(root: Path, sensors_xml: str) -> None:
+    """Fill the empty directory ``root`` as a JSBSim root: the project's airframe files (symbolic links, or
+    copies where the file system has none) and ``sensors_xml`` as the sensors file."""
+    for rel_path in AIRFRAME_FILES:
+        target = root / rel_path
+        target.parent.mkdir(parents=True, exist_ok=True)
+        if rel_path == SENSORS_FILE:
+            target.write_text(sensors_xml)
+            continue
+        try:
+            target.symlink_to(PROJECT_ROOT / rel_path)
+        except OSError:
+            shutil.copyfile(PROJECT_ROOT / rel_path, target)
+
+
+def _load(root: Path, dt_s: float) -> jsbsim.FGFDMExec:
+    """A new FGFDMExec with the sw110 loaded from the JSBSim root ``root``, at rest on the ground."""
     _check_files_present(root)
 
     # Must precede the FGFDMExec constructor, which prints its banner according to it.
@@ -84,7 +124,12 @@ def make_fdm(dt_s: float = 1.0 / 120.0) -> jsbsim.FGFDMExec:
     fdm.set_aircraft_path("aircraft")
     fdm.set_engine_path("engine")
     fdm.set_systems_path("systems")
-    if not fdm.load_model(AIRCRAFT_NAME):
+    try:
+        loaded = fdm.load_model(AIRCRAFT_NAME)
+    except jsbsim.BaseError as exc:  # an XML parse error raises instead of returning False
+        raise AirframeLoadError(f"JSBSim load_model({AIRCRAFT_NAME!r}) failed (root {root}): "
+                                f"{' '.join(str(exc).split())}") from None
+    if not loaded:
         raise AirframeLoadError(
             f"JSBSim load_model({AIRCRAFT_NAME!r}) returned False (root {root}); "
             "run with JSBSIM_DEBUG=1 to see JSBSim's parser messages"

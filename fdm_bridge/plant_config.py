@@ -8,7 +8,9 @@ from dataclasses import dataclass, field
 from fdm_bridge.commands import CommandLimits
 from fdm_bridge.frames import Vec3
 from fdm_bridge.nominal import load_nominal
+from fdm_bridge.sensor_grades import SensorGrade
 from fdm_bridge.sensor_nodes import grade_of
+from fdm_bridge.sensor_overrides import Value, apply_overrides
 from fdm_bridge.wind import WindConfig
 
 
@@ -34,6 +36,8 @@ class JSBSimConfig:
     wind: steady wind, turbulence and gust; seed: random seed of the turbulence and the sensor noise,
         0 .. ``fdm_bridge.seeds.SCENARIO_SEED_MAX`` (each its own turbulence stream).
     sensor_grade: "ideal", "typical" or "poor" (``fdm_bridge.sensor_grades``).
+    sensor_overrides: (key, value) pairs changing single figures of that grade for this run
+        (``fdm_bridge.sensor_overrides.OVERRIDABLE``, SI); empty = the grade as shipped (the committed file).
     nominal_overrides: (name, value) pairs changing the nominal model the guidance and the inner loops
         use (``fdm_bridge.nominal.OVERRIDABLE``); empty = the shipped model, equal to the plant's numbers.
     """
@@ -56,10 +60,11 @@ class JSBSimConfig:
     wind: WindConfig = field(default_factory=WindConfig)
     seed: int = 0
     sensor_grade: str = "ideal"
+    sensor_overrides: tuple[tuple[str, Value], ...] = ()
     nominal_overrides: tuple[tuple[str, float], ...] = ()
 
     def __post_init__(self) -> None:
-        grade_of(self.sensor_grade)  # ValueError naming the grades
+        _ = self.sensor_figures  # ValueError naming the grades, or the override key
         load_nominal(dict(self.nominal_overrides))  # ValueError naming the key
         if not (self.fdm_rate_hz > 0.0 and math.isfinite(self.fdm_rate_hz)):
             raise ValueError("fdm_rate_hz must be a positive number")
@@ -67,6 +72,11 @@ class JSBSimConfig:
             raise ValueError("airspeed_mps must be > 0")
         if self.origin_altitude_agl_m + self.initial_pos_enu_m[2] <= self.altitude_floor_agl_m:
             raise ValueError("the initial position is below the altitude floor")
+
+    @property
+    def sensor_figures(self) -> SensorGrade:
+        """The grade the run flies: ``sensor_grade`` with ``sensor_overrides``."""
+        return apply_overrides(grade_of(self.sensor_grade), dict(self.sensor_overrides))
 
 
 __all__ = ["JSBSimConfig"]

@@ -2,8 +2,9 @@
 
 :class:`PlantCore` owns ONE ``FGFDMExec`` (``make_fdm``; never re-loaded). Construction:
 
-1. ``make_fdm(1 / fdm_rate_hz)``; the sensor grade's channels selected and the nominal model written
-   (:mod:`fdm_bridge.sensor_nodes`); turbulence off and calm air (no random numbers drawn);
+1. ``make_fdm(1 / fdm_rate_hz)`` (with a sensors file of the run's own when the scenario overrides sensor
+   figures, ``fdm_bridge.sensor_xml.run_sensors_xml``); the sensor grade's channels selected and the nominal
+   model written (:mod:`fdm_bridge.sensor_nodes`); turbulence off and calm air (no random numbers drawn);
 2. :func:`fdm_bridge.trim.trim` at the configured airspeed, air-relative flight-path angle and
    heading, at altitude ``origin_altitude_agl_m + initial_pos_enu_m[2]`` over flat terrain at 0 m;
 3. the trimmed state is re-initialised inside the steady wind (air-relative state kept), and the
@@ -41,6 +42,7 @@ from fdm_bridge.nominal import NominalAirframe, load_nominal
 from fdm_bridge.plant_config import JSBSimConfig
 from fdm_bridge.seeds import jsbsim_seed
 from fdm_bridge.sensor_nodes import SensorNodes, write_nominal
+from fdm_bridge.sensor_xml import run_sensors_xml
 from fdm_bridge.state import BridgeState, StateNodes, achieved_u
 from fdm_bridge.trim import TrimResult, trim
 from fdm_bridge.wind import WindNodes
@@ -75,8 +77,9 @@ class PlantCore:
         self.airframe = airframe or sw110()  # the PLANT's numbers: fault limits, nothing the control uses
         self.nominal: NominalAirframe = load_nominal(dict(cfg.nominal_overrides))
         self.dt_fdm_s = 1.0 / cfg.fdm_rate_hz
-        self.fdm = make_fdm(self.dt_fdm_s)
-        self.sensors = SensorNodes(self.fdm, cfg.sensor_grade)
+        grade = cfg.sensor_figures
+        self.fdm = make_fdm(self.dt_fdm_s, run_sensors_xml(grade))  # None: the committed sensors file
+        self.sensors = SensorNodes(self.fdm, grade)
         write_nominal(self.fdm, self.nominal)
         self.wind_nodes = WindNodes(self.fdm)
         self.wind_nodes.calm()

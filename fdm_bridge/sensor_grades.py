@@ -4,7 +4,8 @@ This module is the one home of the numbers. ``python -m fdm_bridge.sensor_xml`` 
 JSBSim systems file ``aircraft/sw110/systems/sw110_sensors.xml`` (one gated channel set per grade,
 native JSBSim ``<accelerometer>``, ``<gyro>`` and ``<sensor>`` components), and
 ``python -m fdm_bridge.sensor_xml --table`` prints the table of ``docs/sensors.md``; tests check that
-both committed files are what this module renders.
+both committed files are what this module renders. A scenario may override single figures for one run
+(``fdm_bridge.sensor_overrides``).
 
 Figures are SI (m/s^2, rad/s, Pa, rpm, s, Hz). ``noise_sd`` is the standard deviation of ONE raw
 sample at the default FDM rate (:data:`SAMPLE_RATE_HZ`) for Gaussian noise, or the half-width for
@@ -58,6 +59,24 @@ def per_sample_sd(noise_density: float, sample_rate_hz: float = SAMPLE_RATE_HZ) 
     return noise_density * math.sqrt(0.5 * sample_rate_hz)
 
 
+class FigureError(ValueError):
+    """A sensor figure outside what the models accept; ``figure`` names the field, the text what is allowed."""
+
+    def __init__(self, figure: str, value: float, allowed: str) -> None:
+        super().__init__(f"{figure} {value!r} is not allowed; allowed: {allowed}")
+        self.figure = figure
+
+
+#: Figures that may take either sign (an offset and its drift).
+_SIGNED = frozenset({"bias", "drift_per_s", "range_min", "range_max"})
+
+
+def noise_density(noise_sd: float, sample_rate_hz: float = SAMPLE_RATE_HZ) -> float:
+    """The noise density (unit/sqrt(Hz)) whose samples at ``sample_rate_hz`` have the sigma ``noise_sd``:
+    the inverse of :func:`per_sample_sd`. A plant sampling at another rate draws per_sample_sd(density, rate)."""
+    return noise_sd / math.sqrt(0.5 * sample_rate_hz)
+
+
 @dataclass(frozen=True)
 class SensorError:
     """Error model of one measured quantity (SI units of that quantity).
@@ -80,19 +99,29 @@ class SensorError:
     rate_hz: float = 0.0
 
     def __post_init__(self) -> None:
-        for name in ("noise_sd", "lsb", "filter_hz", "delay_s", "rate_hz"):
+        for name in ("noise_sd", "bias", "drift_per_s", "lsb", "range_min", "range_max", "filter_hz", "delay_s",
+                     "rate_hz"):
             value = getattr(self, name)
-            if not (math.isfinite(value) and value >= 0.0):
-                raise ValueError(f"sensor figure {name} must be a finite number >= 0, got {value!r}")
+            if not math.isfinite(value) or (value < 0.0 and name not in _SIGNED):
+                raise FigureError(name, value, "a finite number" + ("" if name in _SIGNED else " >= 0"))
         if self.lsb > 0.0 and not self.range_max > self.range_min:
-            raise ValueError("a quantized sensor needs range_max > range_min")
+            raise FigureError("range_max", self.range_max, f"a quantized sensor needs range_max > range_min "
+                              f"({self.range_min:g})")
+        # The driver's low-pass runs at SAMPLE_RATE_HZ (a Tustin one-pole, as JSBSim's lag_filter): at or
+        # above the Nyquist frequency its pole turns negative and the output rings instead of smoothing.
+        if self.filter_hz >= 0.5 * SAMPLE_RATE_HZ:
+            raise FigureError("filter_hz", self.filter_hz, f"0 (no filter) or below {0.5 * SAMPLE_RATE_HZ:g} Hz, "
+                              f"the Nyquist frequency of the {SAMPLE_RATE_HZ:g} Hz samples")
         # JSBSim runs a slower sensor in a channel with execrate = SAMPLE_RATE_HZ / rate_hz and counts
         # delays in that channel's frames: both must be whole numbers.
-        if self.rate_hz > 0.0 and not _is_whole(SAMPLE_RATE_HZ / self.rate_hz):
-            raise ValueError(f"rate_hz {self.rate_hz} must divide the {SAMPLE_RATE_HZ} Hz FDM rate")
+        if self.rate_hz > 0.0 and not (self.rate_hz <= SAMPLE_RATE_HZ and _is_whole(SAMPLE_RATE_HZ / self.rate_hz)):
+            raise FigureError("rate_hz", self.rate_hz, f"{SAMPLE_RATE_HZ:g} Hz / n for a whole n >= 1 (the FDM "
+                              f"rate divided by a whole number: {SAMPLE_RATE_HZ:g}, {SAMPLE_RATE_HZ / 2:g}, "
+                              f"{SAMPLE_RATE_HZ / 4:g}, {SAMPLE_RATE_HZ / 5:g}, ... Hz)")
         rate_hz = self.rate_hz or SAMPLE_RATE_HZ
         if not _is_whole(self.delay_s * rate_hz):
-            raise ValueError(f"delay_s {self.delay_s} must be a whole number of {rate_hz} Hz samples")
+            raise FigureError("delay_s", self.delay_s, f"a whole number of {rate_hz:g} Hz samples (a multiple "
+                              f"of {1.0 / rate_hz:g} s)")
 
     @property
     def bits(self) -> int:
@@ -139,10 +168,21 @@ GYRO_RANGE_RADPS = 2000.0 * DEG  # +-2000 deg/s
 PITOT_RANGE_PA = 1.25 * PSI_TO_PA  # 14-bit counts 0..16383 <-> -1.25..+1.25 psi (1638..14746 = -1..+1 psi)
 STATIC_RANGE_PA = 2.0**17 * 1.2  # 1.2 Pa steps from 0: covers the MS5611's 10-1200 mbar
 
+RPM_RANGE_RPM = 100.0 / 7.0 * 2.0**11  # 11 bits of 100 eRPM units of a 14-pole motor
+
 ACCEL_LSB_MPS2 = 2.0 * ACCEL_RANGE_MPS2 / 2.0**16
 GYRO_LSB_RADPS = 2.0 * GYRO_RANGE_RADPS / 2.0**16
 PITOT_LSB_PA = 2.0 * PITOT_RANGE_PA / 2.0**14
 STATIC_LSB_PA = 1.2
+
+#: The converter range (min, max) of each sensor, for a quantization step given to a grade that has none.
+CONVERTER_RANGES: dict[str, tuple[float, float]] = {
+    "accel": (-ACCEL_RANGE_MPS2, ACCEL_RANGE_MPS2),
+    "gyro": (-GYRO_RANGE_RADPS, GYRO_RANGE_RADPS),
+    "pitot": (-PITOT_RANGE_PA, PITOT_RANGE_PA),
+    "static": (0.0, STATIC_RANGE_PA),
+    "rpm": (0.0, RPM_RANGE_RPM),
+}
 
 
 def _accel(noise_density_ug: float, bias_mps2: float, filter_hz: float) -> ImuError:
@@ -191,8 +231,7 @@ TYPICAL = SensorGrade(
         rate_hz=50.0,
     ),
     static=SensorError(noise_sd=1.0, lsb=STATIC_LSB_PA, range_min=0.0, range_max=STATIC_RANGE_PA, rate_hz=50.0),
-    rpm=SensorError(noise_sd=5.0, lsb=100.0 / 7.0, range_min=0.0, range_max=100.0 / 7.0 * 2.0**11, rate_hz=50.0,
-                    delay_s=0.02),
+    rpm=SensorError(noise_sd=5.0, lsb=100.0 / 7.0, range_min=0.0, range_max=RPM_RANGE_RPM, rate_hz=50.0, delay_s=0.02),
     ahrs_gain_per_s=0.2,
 )
 
@@ -265,6 +304,8 @@ SOURCES: dict[str, str] = {
 
 
 __all__ = [
+    "CONVERTER_RANGES",
+    "FigureError",
     "GRADES",
     "GRADE_BY_NAME",
     "IDEAL",
@@ -275,5 +316,6 @@ __all__ = [
     "ImuError",
     "SensorError",
     "SensorGrade",
+    "noise_density",
     "per_sample_sd",
 ]

@@ -47,11 +47,13 @@ def grade_of(name: str) -> SensorGrade:
 
 
 class SensorNodes:
-    """The gate, seed and AHRS-alignment nodes of one FDM, set for the grade ``grade_name``."""
+    """The gate, seed and AHRS-alignment nodes of one FDM, set for ``grade`` (a shipped grade, or one with a
+    scenario's overrides: then the FDM was loaded with the run's own sensors file, and its noisy sensors are
+    the ones seeded)."""
 
-    def __init__(self, fdm: jsbsim.FGFDMExec, grade_name: str) -> None:
+    def __init__(self, fdm: jsbsim.FGFDMExec, grade: SensorGrade) -> None:
         self.fdm = fdm
-        self.grade = grade_of(grade_name)
+        self.grade = grade
         for name in GRADES:
             prop(fdm, f"ap/sw110/sensors/grade-{name}").set_double_value(1.0 if name == self.grade.name else 0.0)
         prop(fdm, "ap/sw110/sensors/grade-estimated").set_double_value(1.0 if self.grade.estimated_attitude else 0.0)
