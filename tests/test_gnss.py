@@ -133,13 +133,27 @@ def test_imu_model_ideal_passthrough_and_typical_noise() -> None:
     ideal = ImuErrorModel(IMU_GRADES["ideal"], np.random.default_rng(0), 0.02)
     s = ideal.sample(f, w)
     assert s.specific_force_b_mps2 == f and s.angular_rate_b_rps == w
-    p = IMU_GRADES["typical"]
-    model = ImuErrorModel(p, np.random.default_rng(1), 0.02)
-    samples = [model.sample(f, w) for _ in range(20000)]
-    y = np.array([s.specific_force_b_mps2 + s.angular_rate_b_rps for s in samples])
-    # differences of consecutive samples remove the (slow) bias: std = sqrt(2) * density / sqrt(dt)
-    d = np.diff(y[:, [0, 3]], axis=0).std(axis=0) / np.sqrt(2.0)
-    assert np.allclose(d, [p.accel_noise_mps2_rthz / np.sqrt(0.02), p.gyro_noise_rps_rthz / np.sqrt(0.02)],
+
+    def samples(p: ImuParams, n: int = 20000, dt: float = 0.02) -> np.ndarray:
+        model = ImuErrorModel(p, np.random.default_rng(1), dt)
+        return np.array([(s := model.sample(f, w)).specific_force_b_mps2 + s.angular_rate_b_rps for _ in range(n)])
+
+    # the typical grade without its driver filter: white noise of the datasheet density, sigma = ND sqrt(fs / 2)
+    # per sample (differences of consecutive samples remove the constant bias: their std is sqrt(2) sigma)
+    p = replace(IMU_GRADES["typical"], accel_filter_hz=0.0, gyro_filter_hz=0.0)
+    d = np.diff(samples(p)[:, [0, 3]], axis=0).std(axis=0) / np.sqrt(2.0)
+    assert np.allclose(d, [p.accel_noise_mps2_rthz * np.sqrt(25.0), p.gyro_noise_rps_rthz * np.sqrt(25.0)],
                        rtol=0.05)
+    # with it (20 Hz at 50 Hz samples): JSBSim's Tustin lag keeps the fraction ca = w dt / (2 + w dt) of the
+    # white-noise variance (sum of its squared impulse response); the mean is the fixed bias (FLU)
+    y = samples(IMU_GRADES["typical"])
+    wdt = 2.0 * np.pi * 20.0 * 0.02
+    assert np.allclose(y[:, [0, 3]].std(axis=0), np.sqrt(wdt / (2.0 + wdt)) * d, rtol=0.05)
+    assert np.allclose(y.mean(axis=0) - np.array(f + w),
+                       IMU_GRADES["typical"].accel_bias_flu_mps2 + IMU_GRADES["typical"].gyro_bias_flu_rps, atol=1e-3)
+    # the poor gyro drifts: a ramp of drift x time on top of its bias
+    poor = samples(replace(IMU_GRADES["poor"], accel_filter_hz=0.0, gyro_filter_hz=0.0), n=3000)
+    ramp = (poor[-500:, 3:].mean(axis=0) - poor[:500, 3:].mean(axis=0)) / (2500 * 0.02)
+    assert np.allclose(ramp, IMU_GRADES["poor"].gyro_drift_flu_rps_per_s, rtol=0.1)
     with pytest.raises(ValueError, match=r"sensors\.imu\.gyro_noise_rps_rthz: -1\.0 is not allowed"):
         ImuErrorModel(ImuParams(gyro_noise_rps_rthz=-1.0), np.random.default_rng(0), 0.02)

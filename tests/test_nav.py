@@ -117,8 +117,10 @@ def test_typical_sensors_bounded_and_smoother_than_gnss(seed: int) -> None:
     assert np.all(rms(r.vel_err[ok]) < 0.8 * rms(raw))
     # the acceleration a disturbance observer reads (stated bound 0.1 m/s^2 RMS per axis)
     assert np.all(rms(r.acc_err[ok]) < 0.1)
-    # attitude: within 4 deg; the typical IMU's 20 mg accelerometer bias alone tilts any AHRS by ~1-2 deg
-    assert r.att_err[ok].max() < math.radians(4.0)
+    # attitude: the tilt the accelerometer bias gives (unobservable in coordinated flight, docs/navigation.md
+    # section 4.3), plus 1 deg for the rest
+    bias_h = math.hypot(*IMU_GRADES["typical"].accel_bias_flu_mps2[:2])
+    assert r.att_err[ok].max() < math.atan(bias_h / 9.81) + math.radians(1.0)
     assert r.nav.fixes_fused == len(r.fixes) and r.nav.fixes_rejected == 0
 
 

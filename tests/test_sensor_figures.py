@@ -1,21 +1,26 @@
-"""Sensor figures: per-run overrides of the JSBSim sensors (a sensors file of the run's own, loaded from a
-temporary root that is gone after the load)."""
+"""Sensor figures: a scenario's per-run overrides of the JSBSim sensors (a sensors file of the run's own, loaded
+from a temporary root that is gone after the load), and the one table of grades both plants read."""
 
 from __future__ import annotations
 
 import tempfile
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 import fdm_bridge.loader as loader
+from fdm_bridge.frames import PSF_TO_PA
 from fdm_bridge.loader import PROJECT_ROOT, AirframeLoadError, make_fdm
 from fdm_bridge.measurements import Measurements
 from fdm_bridge.plant_core import JSBSimConfig, PlantCore
-from fdm_bridge.sensor_grades import GRADE_BY_NAME, SAMPLE_RATE_HZ, TYPICAL
+from fdm_bridge.sensor_grades import GRADE_BY_NAME, IDEAL, SAMPLE_RATE_HZ, TYPICAL
 from fdm_bridge.sensor_overrides import apply_overrides
 from fdm_bridge.sensor_xml import SENSORS_XML, run_sensors_xml
+from safewing.sensors.bodyframe import frd_to_flu
+from safewing.sensors.factory import PointMassPitot
+from safewing.sensors.imu import IMU_GRADES, ImuErrorModel, imu_params
 
 FDM_DT_S = 1.0 / SAMPLE_RATE_HZ
 
@@ -90,8 +95,11 @@ def test_a_noise_override_raises_the_sample_sd_and_a_bias_override_offsets_the_m
     ideal = gyros("ideal")
     bias_frd = (0.01, 0.02, 0.03)
     biased = gyros("ideal", **{"imu.gyro_bias_frd_radps": bias_frd})
-    flu = (bias_frd[0], -bias_frd[1], -bias_frd[2])  # the Measurements are FLU: y and z turn sign
-    assert np.allclose(biased - ideal, flu, atol=1e-12)
+    assert np.allclose(biased - ideal, frd_to_flu(*bias_frd), atol=1e-12)  # FLU: y and z turn sign
+    # the point mass reads the same grade with the same bias, in the same axes
+    pm = ImuErrorModel(imu_params(apply_overrides(IDEAL, {"imu.gyro_bias_frd_radps": bias_frd})),
+                       np.random.default_rng(0), FDM_DT_S).sample((0.0, 0.0, 9.8), (0.0, 0.0, 0.0))
+    assert np.allclose(pm.angular_rate_b_rps, frd_to_flu(*bias_frd), atol=1e-15)
 
 
 def test_an_override_on_the_ideal_grade_is_seeded_from_the_scenario_seed() -> None:
@@ -103,3 +111,37 @@ def test_an_override_on_the_ideal_grade_is_seeded_from_the_scenario_seed() -> No
     assert a == b and a != c and np.std(a) > 1.0
 
 
+# --------------------------------------------------------------------------- one table for both plants
+
+
+def test_the_point_mass_imu_and_pitot_are_the_jsbsim_grades() -> None:
+    """Frozen JSBSim sensors and the point mass's models, at the FDM rate: the same noise (JSBSim adds its
+    quantization: up to ~1.3x on the gyros), the same offsets. The point mass's previous figures (the PX4
+    SITL ADIS16448 defaults) fail it: nine times the typical gyro noise."""
+    for name in ("typical", "poor"):
+        grade = GRADE_BY_NAME[name]
+        core = PlantCore(JSBSimConfig(sensor_grade=name, seed=7))
+        jsb = frozen_samples(core, 800)
+        model = ImuErrorModel(IMU_GRADES[name], np.random.default_rng(7), FDM_DT_S)
+        pm = np.array([model.sample((0.0, 0.0, 9.8), (0.0, 0.0, 0.0)).angular_rate_b_rps for _ in range(len(jsb))])
+        ramp = np.arange(len(jsb))[:, None] * FDM_DT_S * np.array(IMU_GRADES[name].gyro_drift_flu_rps_per_s)
+        jsb_sd, pm_sd = _rates(jsb)[100:].std(axis=0), (pm - ramp)[100:].std(axis=0)  # the drift ramps are tiny
+        assert np.all((jsb_sd / pm_sd > 0.8) & (jsb_sd / pm_sd < 1.4)), (name, jsb_sd, pm_sd)
+        assert np.allclose((pm - ramp).mean(axis=0), frd_to_flu(*grade.gyro.bias_xyz), atol=2e-4)
+        # the pitot: one value per sample of its own rate (50 / 20 Hz) in JSBSim, per guidance step on the point mass
+        q_true_Pa = core.fdm["aero/qbar-psf"] * PSF_TO_PA
+        q_err_jsb = np.array([m.dynamic_pressure_Pa for m in jsb])[:: int(SAMPLE_RATE_HZ / grade.pitot.rate_hz)]
+        pitot = PointMassPitot(grade.pitot, 1.225, np.random.default_rng(7))
+        q_pm = np.array([0.5 * 1.225 * pitot(0.0, 20.0) ** 2 for _ in range(400)]) - 0.5 * 1.225 * 20.0**2
+        assert 0.75 < (q_err_jsb - q_true_Pa).std() / q_pm.std() < 1.35, (name, q_err_jsb.std(), q_pm.std())
+        assert abs(q_pm.mean() - grade.pitot.bias) < 0.15 * grade.pitot.noise_sd
+
+
+def test_the_point_mass_ideal_grade_passes_the_truth_untouched() -> None:
+    model = ImuErrorModel(IMU_GRADES["ideal"], np.random.default_rng(0), 0.01)
+    f, w = (0.1, -0.2, 9.7), (0.01, 0.02, -0.03)
+    s = model.sample(f, w)
+    assert s.specific_force_b_mps2 == f and s.angular_rate_b_rps == w
+    assert PointMassPitot(IDEAL.pitot, 1.225, np.random.default_rng(0))(0.0, 17.3) == 17.3
+    assert IMU_GRADES["typical"] == imu_params(TYPICAL) and IMU_GRADES["typical"] != imu_params(
+        replace(TYPICAL, accel=replace(TYPICAL.accel, bias_xyz=(0.0, 0.0, 0.0))))

@@ -28,7 +28,7 @@ Design, equations, sources of every number, measured accuracy and cost: docs/nav
 
 from safewing.sensors.bodyframe import dcm_to_euler, euler_to_dcm, flu_to_frd, frd_to_flu, pointmass_dcm
 from safewing.sensors.gnss import GNSS_GRADES, GnssParams, GnssReceiver, gnss_params
-from safewing.sensors.imu import IMU_GRADES, ImuErrorModel, ImuParams
+from safewing.sensors.imu import IMU_GRADES, ImuErrorModel, ImuParams, imu_params
 from safewing.sensors.nav import NavConfig, NavFilter, NavInit
 from safewing.sensors.synthetic import Truth, TurnClimbProfile, turn_climb_truth
 from safewing.sensors.types import GnssFix, ImuSample, NavEstimate
@@ -53,6 +53,7 @@ __all__ = [
     "flu_to_frd",
     "frd_to_flu",
     "gnss_params",
+    "imu_params",
     "pointmass_dcm",
     "turn_climb_truth",
 ]

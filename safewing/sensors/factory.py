@@ -2,20 +2,21 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
+from fdm_bridge.sensor_grades import GRADE_BY_NAME, SensorError, SensorGrade
 from guidance.interfaces import Observation
 from guidance.model import G_MPS2
 from safewing.sensors.bodyframe import dcm_T_mul_vec, pointmass_dcm
 from safewing.sensors.gnss import GnssParams, gnss_params
-from safewing.sensors.imu import IMU_GRADES, ImuErrorModel
+from safewing.sensors.imu import ImuErrorModel, imu_params
 from safewing.sensors.nav import NavConfig
 from safewing.sensors.suite import Measured, SensorSuite, body_rates_from_dcm
 
-#: pitot airspeed noise, 1 sigma (m/s), for plants without JSBSim's own air-data sensor (the point mass). typical:
-#: a MS4525DO-class differential-pressure sensor at 20 m/s (docs/sensors.md); poor: three times that.
-PITOT_NOISE_MPS = {"ideal": 0.0, "typical": 0.3, "poor": 0.9}
-
+#: Air density of the point mass's pitot when its drag model names none (ISA sea level), kg/m^3.
+RHO_SEA_LEVEL_KGPM3 = 1.225
 
 def gnss_config(sensors) -> GnssParams:
     """The receiver's numbers: the grade's, with the scenario's individual overrides and outage windows."""
@@ -25,15 +26,38 @@ def gnss_config(sensors) -> GnssParams:
     return gnss_params(sensors.grade, **overrides)
 
 
+class PointMassPitot:
+    """The point mass's airspeed from the grade's differential-pressure figures, as the JSBSim pitot has them:
+    q = rho V^2 / 2 + bias + drift t + noise (a Gaussian sigma or a uniform half-width, one draw per guidance
+    step), V = sqrt(2 max(q, 0) / rho). The ideal pitot passes the true airspeed untouched."""
+
+    def __init__(self, err: SensorError, rho_kgpm3: float, rng: np.random.Generator) -> None:
+        self.err = err
+        self.rho = rho_kgpm3
+        self.rng = rng
+        self.ideal = err.noise_sd == 0.0 and err.bias == 0.0 and err.drift_per_s == 0.0
+
+    def __call__(self, t_s: float, airspeed_mps: float) -> float:
+        if self.ideal:
+            return airspeed_mps
+        e = self.err
+        noise = 0.0
+        if e.noise_sd > 0.0:
+            noise = e.noise_sd * (float(self.rng.uniform(-1.0, 1.0)) if e.distribution == "UNIFORM"
+                                  else float(self.rng.standard_normal()))
+        q = 0.5 * self.rho * airspeed_mps * airspeed_mps + e.bias + e.drift_per_s * t_s + noise
+        return math.sqrt(2.0 * max(q, 0.0) / self.rho)
+
+
 class PointMassSensors:
     """IMU and pitot of the point mass from its true state: specific force v' - g and the angular rate in the
     axes of its R(theta, psi) frame (the point mass has no attitude of its own: its bank is a direction of the
-    input, which may jump between steps), with the grade's IMU errors."""
+    input, which may jump between steps), with the grade's IMU and pitot errors (the JSBSim grades' figures)."""
 
-    def __init__(self, grade: str, rng: np.random.Generator, dt_s: float, g_mps2: float = G_MPS2) -> None:
-        self.imu = ImuErrorModel(IMU_GRADES[grade], rng, dt_s)
-        self.pitot_sigma = PITOT_NOISE_MPS[grade]
-        self.rng = rng
+    def __init__(self, grade: SensorGrade, rng: np.random.Generator, dt_s: float, g_mps2: float = G_MPS2,
+                 rho_kgpm3: float = RHO_SEA_LEVEL_KGPM3) -> None:
+        self.imu = ImuErrorModel(imu_params(grade), rng, dt_s)
+        self.pitot = PointMassPitot(grade.pitot, rho_kgpm3, rng)
         self.dt = dt_s
         self.g = g_mps2
         self._c_prev = None
@@ -44,8 +68,7 @@ class PointMassSensors:
         f_b = dcm_T_mul_vec(c, a[0], a[1], a[2] + self.g)
         w_b = (0.0, 0.0, 0.0) if self._c_prev is None else body_rates_from_dcm(self._c_prev, c, self.dt)
         self._c_prev = c
-        V = truth.airspeed_mps + (self.pitot_sigma * float(self.rng.standard_normal()) if self.pitot_sigma else 0.0)
-        return Measured(self.imu.sample(f_b, w_b), V)
+        return Measured(self.imu.sample(f_b, w_b), self.pitot(truth.t, truth.airspeed_mps))
 
 
 def build_suite(sc, plant, drag_model, last_command) -> SensorSuite:
@@ -56,7 +79,9 @@ def build_suite(sc, plant, drag_model, last_command) -> SensorSuite:
     root = np.random.SeedSequence(sc.seed, spawn_key=(2,))
     rng_imu, rng_gnss = (np.random.default_rng(s) for s in root.spawn(2))
     if sc.plant.kind == "pointmass":
-        measure = PointMassSensors(sc.sensors.grade, rng_imu, dt, sc.plant.g_mps2)
+        drag = sc.plant.drag
+        rho = drag.rho_kgpm3 if drag.kind == "polar" else RHO_SEA_LEVEL_KGPM3
+        measure = PointMassSensors(GRADE_BY_NAME[sc.sensors.grade], rng_imu, dt, sc.plant.g_mps2, rho)
 
         def aero(V: float, lift_N: float) -> tuple[float, float]:
             return 0.0, drag_model(V, lift_N)
@@ -66,4 +91,4 @@ def build_suite(sc, plant, drag_model, last_command) -> SensorSuite:
                        last_command)
 
 
-__all__ = ["PITOT_NOISE_MPS", "PointMassSensors", "build_suite", "gnss_config"]
+__all__ = ["PointMassPitot", "PointMassSensors", "build_suite", "gnss_config"]
