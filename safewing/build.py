@@ -156,7 +156,7 @@ def build_jsbsim_plant(sc: Scenario, V0: float, th0: float, ps0: float):
         origin_altitude_agl_m=pc.origin_altitude_agl_m, fdm_rate_hz=pc.fdm_rate_hz,
         altitude_floor_agl_m=lim.altitude_floor_m, stall_persist_s=lim.stall_hold_s,
         bank_max_rad=math.radians(lim.bank_max_deg), load_factor_max=lim.load_max_g, wind=wind, seed=sc.seed,
-        sensor_grade=sc.sensors.grade,
+        sensor_grade=sc.sensors.grade, sensor_overrides=tuple(sc.sensors.figure_overrides().items()),
         nominal_overrides=tuple(pc.nominal.model_dump(exclude_none=True).items()) if pc.nominal else ())
     from fdm_bridge.trim import TrimError
 
@@ -201,7 +201,8 @@ def open_loop_guidance(cfg, guidance: SafeTrackingGuidance, u0: Vec3) -> OpenLoo
 
 def build_links(sc: Scenario, plant, guidance: SafeTrackingGuidance):
     """What sits between plant and guidance: (reads, actuator), each None when it changes nothing. The reads
-    are the navigation suite of `sensors.grade` (when not ideal), then white noise and the drag mismatch."""
+    are the navigation suite of `sensors.grade` (when not ideal, or with overridden figures), then white noise
+    and the drag mismatch."""
     s = sc.sensors
     noise = SensorModel(s.pos_noise_m, s.vel_noise_mps, s.accel_noise_mps2, sc.guidance.drag_scale, sc.seed)
     actuator = ActuatorLag(sc.actuator.lag_s, guidance.dt_s, guidance.u_prev)

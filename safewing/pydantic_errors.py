@@ -7,6 +7,7 @@ written as the user wrote it (`guidance.ppf.eta_f_m`, `random.plant.mass_kg`).
 
 from __future__ import annotations
 
+import re
 import types
 import typing
 from typing import Annotated, Any, Union
@@ -117,4 +118,10 @@ def format_validation_error(source: str, err: ValidationError, root: type[BaseMo
     got_s = "" if isinstance(got, (dict, list, tuple)) or got is None else f", got {got!r}"
     if len(got_s) > 80:
         got_s = got_s[:77] + "..."
+    if key == "(top level)" and _NAMES_ITS_KEY.match(msg):  # a whole-scenario check that names the key itself
+        return f"{source}: {msg}{got_s}"
     return f"{source}: {key}: {msg}{got_s}"
+
+
+#: A message that starts with a dotted key and a colon (`sensors.gnss.rate_hz: ...`).
+_NAMES_ITS_KEY = re.compile(r"[A-Za-z_][\w\[\]]*(\.[A-Za-z_][\w\[\]]*)+: ")

@@ -1,5 +1,6 @@
 """The number types of the scenario and campaign schemas (finite reals of sane magnitude, integers that are not
-booleans, 3-vectors, per-axis values) and the bounds that safewing.scenario checks on the built run.
+booleans, 3-vectors, per-axis values), the scenario schema's strict model base, and the bounds that
+safewing.scenario checks on the built run.
 
 The bounds are guards against values that break the arithmetic, not physical limits of an airframe:
 - |x| <= 1e9 for every real. Each of 33 numeric scenario parameters set to 1e9 on Case 3 (2 s runs) ends
@@ -16,7 +17,7 @@ from __future__ import annotations
 
 from typing import Annotated, Any, Literal, Union
 
-from pydantic import AfterValidator, BeforeValidator, Discriminator, Field, Tag
+from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Discriminator, Field, Tag
 
 MAX_MAGNITUDE = 1e9
 MAX_DISTANCE_M = 1e6
@@ -49,6 +50,15 @@ def _three(v: Any) -> Any:
 
 
 Vec3 = Annotated[tuple[Real, Real, Real], BeforeValidator(_three)]
+Vec3In = Vec3  # three numbers; a list of another length says so in one line
+PositiveFloat = Annotated[Real, Field(gt=0)]
+NonNegative = Annotated[Real, Field(ge=0)]
+
+
+class Strict(BaseModel):
+    """The base of every scenario-schema model: unknown keys refused, frozen, finite numbers only."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
 
 def _number_or_list(v: Any) -> str:

@@ -8,29 +8,32 @@ from __future__ import annotations
 import math
 from typing import Annotated, Literal, Union
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import Field, model_validator
 
 from fdm_bridge.seeds import SCENARIO_SEED_MAX
 from guidance.trajectories import FigureEight, Helix, Line
 
 # Real/Int: finite, not true/false, |x| <= 1e9 (safewing.quantities says why); per_axis is re-exported
-from safewing.quantities import AxisValue, Int, PositiveAxis, Real, TrimOrReal, Vec3, per_axis  # noqa: F401
-
-PositiveFloat = Annotated[Real, Field(gt=0)]
-Vec3In = Vec3  # three numbers; a list of another length says so in one line
+from safewing.quantities import (  # noqa: F401
+    AxisValue,
+    Int,
+    NonNegative,
+    PositiveAxis,
+    PositiveFloat,
+    Real,
+    Strict,
+    TrimOrReal,
+    Vec3,
+    Vec3In,
+    per_axis,
+)
+from safewing.schema_sensors import GnssCfg, SensorsCfg  # noqa: F401  (GnssCfg re-exported)
 
 # Each obstacle adds a QP row and six log columns per step, each sine term a sin() per RK4 stage; the
 # paper's cases use two obstacles and at most two terms per channel.
 MAX_OBSTACLES = 100
 MAX_SINE_TERMS = 100
 MAX_PROGRAMME_ENTRIES = 1000
-
-NonNegative = Annotated[Real, Field(ge=0)]
-
-
-class Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
-
 
 # --- plant -------------------------------------------------------------------------------------------
 
@@ -410,41 +413,6 @@ class GuidanceCfg(Strict):
         return self
 
 
-
-class GnssCfg(Strict):
-    """Individual GNSS figures overriding the grade's (safewing/sensors/gnss.py, docs/navigation.md)."""
-
-    rate_hz: PositiveFloat | None = None
-    latency_s: NonNegative | None = None
-    pos_white_h_m: NonNegative | None = None
-    pos_white_v_m: NonNegative | None = None
-    pos_gm_h_m: NonNegative | None = None
-    pos_gm_v_m: NonNegative | None = None
-    pos_gm_tau_s: PositiveFloat | None = None
-    vel_h_mps: NonNegative | None = None
-    vel_v_mps: NonNegative | None = None
-
-
-class SensorsCfg(Strict):
-    """What the aircraft measures and the guidance reads. `grade` selects the IMU, air data and GNSS of a small
-    UAV (docs/sensors.md, docs/navigation.md): on JSBSim the sensor models inside the FDM that the inner loops
-    fly on, and on every plant the navigation filter between the sensors and the guidance; `ideal` = truth.
-    The white-noise figures (beyond the paper) add to whatever the guidance reads, seeded from the scenario."""
-
-    grade: Literal["ideal", "typical", "poor"] = "ideal"
-    gnss: GnssCfg = GnssCfg()
-    gnss_outages_s: list[tuple[Real, Real]] = []  # [t0, t1) windows without a GNSS fix
-    pos_noise_m: Annotated[Real, Field(ge=0)] = 0.0
-    vel_noise_mps: NonNegative = 0.0
-    accel_noise_mps2: NonNegative = 0.0
-
-    @property
-    def navigates(self) -> bool:
-        """The guidance reads a navigation estimate (not the plant's truth)."""
-        return self.grade != "ideal" or bool(self.gnss_outages_s) or any(
-            v is not None for v in self.gnss.model_dump().values())
-
-
 class ActuatorCfg(Strict):
     """First-order lag between the guidance's u_s and the input the plant receives."""
 
@@ -512,7 +480,8 @@ class Scenario(Strict):
     @model_validator(mode="after")
     def _sensors_fit_the_run(self) -> Scenario:
         if self.sensors.navigates:
-            from safewing.sensors.factory import gnss_config
+            from safewing.sensors.factory import check_sensor_figures, gnss_config
 
             gnss_config(self.sensors).validate(self.guidance.rate_hz, self.duration_s)
+            check_sensor_figures(self.sensors, self.plant.kind, self.duration_s)
         return self

@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 import fdm_bridge.loader as loader
 from fdm_bridge.frames import PSF_TO_PA
@@ -16,8 +17,10 @@ from fdm_bridge.loader import PROJECT_ROOT, AirframeLoadError, make_fdm
 from fdm_bridge.measurements import Measurements
 from fdm_bridge.plant_core import JSBSimConfig, PlantCore
 from fdm_bridge.sensor_grades import GRADE_BY_NAME, IDEAL, SAMPLE_RATE_HZ, TYPICAL
-from fdm_bridge.sensor_overrides import apply_overrides
+from fdm_bridge.sensor_overrides import OVERRIDABLE, apply_overrides
 from fdm_bridge.sensor_xml import SENSORS_XML, run_sensors_xml
+from safewing.cli import main
+from safewing.schema_sensors import SENSOR_FIGURE_BLOCKS, SensorsCfg
 from safewing.sensors.bodyframe import frd_to_flu
 from safewing.sensors.factory import PointMassPitot
 from safewing.sensors.imu import IMU_GRADES, ImuErrorModel, imu_params
@@ -41,6 +44,16 @@ def _rates(samples: list[Measurements]) -> np.ndarray:
 
 
 # --------------------------------------------------------------------------- keys and the committed file
+
+
+def test_the_schema_offers_exactly_the_overridable_figures() -> None:
+    offered = {f"{block}.{name}" for block in SENSOR_FIGURE_BLOCKS
+               for name in SensorsCfg.model_fields[block].annotation.model_fields}
+    assert offered == set(OVERRIDABLE)
+    cfg = SensorsCfg(grade="typical", imu={"gyro_bias_frd_radps": [0.001, 0, 0]}, air_data={"rate_hz": 20})
+    assert cfg.figure_overrides() == {"imu.gyro_bias_frd_radps": (0.001, 0.0, 0.0), "air_data.rate_hz": 20.0}
+    assert cfg.navigates and not SensorsCfg().navigates
+    assert not SensorsCfg(imu={"accel_noise_sd_mps2": 0.0}).navigates  # the ideal grade's own figure
 
 
 def test_without_overrides_the_run_loads_the_committed_file(monkeypatch) -> None:
@@ -109,6 +122,42 @@ def test_an_override_on_the_ideal_grade_is_seeded_from_the_scenario_seed() -> No
 
     a, b, c = pitot(2), pitot(2), pitot(3)
     assert a == b and a != c and np.std(a) > 1.0
+
+
+# --------------------------------------------------------------------------- bad input
+
+
+def _scenario(tmp_path: Path, base: str, sensors: dict) -> Path:
+    p = tmp_path / "s.yaml"
+    p.write_text(yaml.safe_dump({"extends": str(PROJECT_ROOT / "scenarios" / base), "duration_s": 10.0,
+                                 "sensors": sensors}))
+    return p
+
+
+BAD = [
+    ("jsbsim/case3_calm.yaml", {"imu": {"accel_noise": 0.1}}, "sensors.imu.accel_noise: unknown key",
+     "accel_noise_sd_mps2"),
+    ("jsbsim/case3_calm.yaml", {"imu": {"accel_noise_sd_mps2": -0.1}}, "sensors.imu.accel_noise_sd_mps2:",
+     "greater than or equal to 0"),
+    ("jsbsim/case3_calm.yaml", {"air_data": {"rate_hz": 30}}, "sensors.air_data.rate_hz:", "200 Hz / n"),
+    ("jsbsim/case3_calm.yaml", {"imu": {"gyro_delay_s": 0.012}}, "sensors.imu.gyro_delay_s:",
+     "a multiple of 0.005 s"),
+    ("jsbsim/case3_calm.yaml", {"rpm": {"delay_s": 12.0}}, "sensors.rpm.delay_s:", "0 <= delay_s < 10"),
+    ("jsbsim/case3_calm.yaml", {"imu": {"accel_filter_hz": 150}}, "sensors.imu.accel_filter_hz:", "below 100 Hz"),
+    ("jsbsim/case3_calm.yaml", {"imu": {"accel_bias_frd_mps2": [0.1, 0.2]}}, "sensors.imu.accel_bias_frd_mps2:",
+     "expected 3 numbers"),
+    ("paper/case3.yaml", {"grade": "typical", "air_data": {"static_noise_sd_Pa": 1.0}},
+     "sensors.air_data.static_noise_sd_Pa: the point-mass plant does not model", "air_data.pitot_noise_sd_Pa"),
+]
+
+
+@pytest.mark.parametrize("base, sensors, key, allowed", BAD, ids=[k.split(":")[0] for _, _, k, _ in BAD])
+def test_bad_figures_are_one_line_naming_file_key_and_what_is_allowed(tmp_path, capsys, base, sensors, key,
+                                                                      allowed) -> None:
+    path = _scenario(tmp_path, base, sensors)
+    assert main(["validate", str(path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(f"safewing: error: {path}: {key}") and allowed in err[0], err
 
 
 # --------------------------------------------------------------------------- one table for both plants

@@ -1,4 +1,5 @@
-"""A scenario's `sensors:` section -> the SensorSuite between its plant and its guidance."""
+"""A scenario's `sensors:` section -> the grade's figures, their checks, and the SensorSuite between its plant and
+its guidance."""
 
 from __future__ import annotations
 
@@ -7,6 +8,7 @@ import math
 import numpy as np
 
 from fdm_bridge.sensor_grades import GRADE_BY_NAME, SensorError, SensorGrade
+from fdm_bridge.sensor_overrides import OVERRIDABLE, apply_overrides
 from guidance.interfaces import Observation
 from guidance.model import G_MPS2
 from safewing.sensors.bodyframe import dcm_T_mul_vec, pointmass_dcm
@@ -18,12 +20,42 @@ from safewing.sensors.suite import Measured, SensorSuite, body_rates_from_dcm
 #: Air density of the point mass's pitot when its drag model names none (ISA sea level), kg/m^3.
 RHO_SEA_LEVEL_KGPM3 = 1.225
 
+#: The figures the point-mass plant models (:class:`PointMassSensors`): its IMU's noise, bias, drift and driver
+#: filter, its pitot's noise, bias and drift. It has no converter, transport delay or slower sample rate, and no
+#: static-pressure or rpm sensor: those are JSBSim's (docs/sensors.md).
+POINT_MASS_FIGURES: tuple[str, ...] = tuple(
+    key for key, spec in OVERRIDABLE.items()
+    if set(spec.sensors) <= {"accel", "gyro", "pitot"} and spec.figure in ("noise_sd", "bias", "bias_xyz",
+                                                                          "drift_per_s", "filter_hz"))
+
+
 def gnss_config(sensors) -> GnssParams:
     """The receiver's numbers: the grade's, with the scenario's individual overrides and outage windows."""
     overrides = {k: v for k, v in sensors.gnss.model_dump().items() if v is not None}
     if sensors.gnss_outages_s:
         overrides["outages_s"] = tuple(tuple(w) for w in sensors.gnss_outages_s)
     return gnss_params(sensors.grade, **overrides)
+
+
+def sensor_grade(sensors) -> SensorGrade:
+    """The figures of the run's IMU, air data and rpm: the grade's, with the scenario's overrides."""
+    return apply_overrides(GRADE_BY_NAME[sensors.grade], sensors.figure_overrides())
+
+
+def check_sensor_figures(sensors, plant_kind: str, duration_s: float) -> None:
+    """Raise ValueError with one line naming the key, the value and what is allowed: a figure the grade's sensors
+    cannot take (``fdm_bridge.sensor_overrides.apply_overrides``), a delay not shorter than the run, a figure the
+    point-mass plant does not model."""
+    overrides = sensors.figure_overrides()
+    sensor_grade(sensors)
+    for key, value in overrides.items():
+        if key.endswith("delay_s") and value >= duration_s:
+            raise ValueError(f"sensors.{key}: {value:g} s is not shorter than the run ({duration_s:g} s), so no "
+                             f"sample would ever arrive; allowed: 0 <= delay_s < {duration_s:g}")
+        if plant_kind == "pointmass" and key not in POINT_MASS_FIGURES:
+            raise ValueError(f"sensors.{key}: the point-mass plant does not model this figure (no quantization, "
+                             "delay, sample rate, static pressure or rpm; plant.kind jsbsim does); allowed there: "
+                             f"{', '.join(POINT_MASS_FIGURES)}")
 
 
 class PointMassPitot:
@@ -81,7 +113,7 @@ def build_suite(sc, plant, drag_model, last_command) -> SensorSuite:
     if sc.plant.kind == "pointmass":
         drag = sc.plant.drag
         rho = drag.rho_kgpm3 if drag.kind == "polar" else RHO_SEA_LEVEL_KGPM3
-        measure = PointMassSensors(GRADE_BY_NAME[sc.sensors.grade], rng_imu, dt, sc.plant.g_mps2, rho)
+        measure = PointMassSensors(sensor_grade(sc.sensors), rng_imu, dt, sc.plant.g_mps2, rho)
 
         def aero(V: float, lift_N: float) -> tuple[float, float]:
             return 0.0, drag_model(V, lift_N)
@@ -91,4 +123,5 @@ def build_suite(sc, plant, drag_model, last_command) -> SensorSuite:
                        last_command)
 
 
-__all__ = ["PointMassPitot", "PointMassSensors", "build_suite", "gnss_config"]
+__all__ = ["POINT_MASS_FIGURES", "PointMassPitot", "PointMassSensors", "build_suite", "check_sensor_figures",
+           "gnss_config", "sensor_grade"]
