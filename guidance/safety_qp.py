@@ -15,11 +15,9 @@ a soft QP with one slack s_j >= 0 per barrier row (input box and `hard_rows` kep
 if that fails too, the deterministic fallback of `_fallback` (exact enumeration, guidance/qp_exact.py). No
 step ever drops a barrier row silently: every path is labelled by its QPStatus and counted by the caller.
 
-Conditioning (steps (1)-(2) and well-scaled hard solves use the rows as given): every row is scaled to a unit normal;
-a row that every input of the box satisfies is dropped (exact: it cannot be active), which is what a far-away
-obstacle's row is (b ~ -1e20 made PIQP fail); a row that no input of the box can satisfy has its right-hand
-side capped one box diameter beyond the box's best (the soft solution moves by less than 1e-5 of the box);
-its presence sends the step straight to the soft QP, since the hard one is known to be infeasible.
+Conditioning (guidance/qp_conditioning.py; steps (1)-(2) and well-scaled hard solves use the rows as given):
+unit normals, rows the whole box satisfies dropped, right-hand sides no input of the box can meet capped; such a
+row sends the step straight to the soft QP, since the hard one is known to be infeasible.
 A row with a non-finite coefficient (or b = NaN) cannot be honoured or judged: FloatingPointError, which the
 simulation reports as the named status `diverged`.
 """
@@ -34,6 +32,7 @@ import numpy as np
 import piqp
 
 from guidance.model import Vec3
+from guidance.qp_conditioning import ROW_TOL, Conditioned
 from guidance.qp_exact import maximise_over_polytope, project_onto_polytope
 
 Row = tuple[Vec3, float]
@@ -59,7 +58,6 @@ class QPStatus(enum.IntEnum):
         return self in (QPStatus.SOFT, QPStatus.FAILED, QPStatus.BACKUP)
 
 
-ROW_TOL = 1e-9
 SLACK_TOL = 1e-7  # a soft solution with every slack below this ends the soft streak (next step tries hard first)
 
 
@@ -112,7 +110,10 @@ def _well_scaled(rows: list[Row], lo: Vec3, hi: Vec3) -> bool:
         n = math.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2])
         if n == 0.0 or abs(b) > limit * n:
             return False
-        n_min, n_max = min(n_min, n), max(n_max, n)
+        if n < n_min:
+            n_min = n
+        if n > n_max:
+            n_max = n
     return n_max <= SCALE_LIMIT * n_min
 
 
@@ -132,47 +133,6 @@ def _bounded_target(u_d: Vec3, lo: Vec3, hi: Vec3) -> Vec3:
         return u_d
     k = limit / n
     return (c[0] + k * r[0], c[1] + k * r[1], c[2] + k * r[2])
-
-
-class Conditioned:
-    """The rows PIQP sees: unit normals, redundant rows dropped, hopeless right-hand sides capped.
-
-    Soft (barrier) rows come first, then the hard ones; `index` maps each kept row to its position in the
-    caller's barrier list (hard rows: -1), `scale` is |a_j| of a kept soft row (its slack's weight).
-    """
-
-    def __init__(self, rows: list[Row], hard_rows: list[Row], lo: Vec3, hi: Vec3) -> None:
-        span = math.dist(lo, hi)
-        G, h, h_true, index, scale = [], [], [], [], []
-        self.infeasible = False  # some barrier row cannot hold anywhere in the box
-        for j, (a, b) in enumerate(list(rows) + list(hard_rows)):
-            soft = j < len(rows)
-            norm = math.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2])
-            if norm == 0.0:
-                if b > ROW_TOL:
-                    self.infeasible = True  # 0 >= b > 0: no input helps; nothing for the QP to do with it
-                continue
-            an = (a[0] / norm, a[1] / norm, a[2] / norm)
-            bn = b / norm
-            worst = sum(min(an[i] * lo[i], an[i] * hi[i]) for i in range(3))
-            if bn <= worst:
-                continue  # every input of the box satisfies it
-            best = sum(max(an[i] * lo[i], an[i] * hi[i]) for i in range(3))
-            if bn > best + ROW_TOL:
-                self.infeasible = True
-                bn = min(bn, best + span)
-            G.append(an)
-            h_true.append(b / norm)
-            h.append(bn)
-            index.append(j if soft else -1)
-            if soft:
-                scale.append(norm)
-        self.G = np.array(G, dtype=float).reshape(-1, 3)
-        self.h = np.array(h, dtype=float)
-        self.h_true = np.array(h_true, dtype=float)  # before capping: the slack the caller is told
-        self.index = index
-        self.scale = np.array(scale, dtype=float)
-        self.n_soft = len(scale)
 
 
 class SafetyQP:
@@ -236,7 +196,7 @@ class SafetyQP:
             self.piqp_steps.append(self._calls - 1)
         u_d = _bounded_target(u_d, lo, hi)
         cond = Conditioned(rows, hard_rows, lo, hi)
-        if len(cond.h) == 0:  # only rows no input can help (zero normal) were violated
+        if cond.n_kept == 0:  # only rows no input can help (zero normal) were violated
             return uc, QPStatus.SOFT
         if not (self._soft_streak or cond.infeasible):
             u = None
