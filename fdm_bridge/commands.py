@@ -34,6 +34,8 @@ from fdm_bridge.airframe import G0_MPS2, Airframe
 from fdm_bridge.frames import FT_TO_M, N_TO_LBF, Vec3, bank_guidance_to_jsbsim
 from fdm_bridge.loader import AIRCRAFT_NAME, PROJECT_ROOT, prop
 
+_new = tuple.__new__  # cheaper than NamedTuple.__new__ in the per-step path
+
 #: Largest angle of attack the lift channel may command, rad: 0.03 rad (1.7 deg) below the
 #: stall angle of the plant's lift table (0.20 rad).
 ALPHA_CMD_MAX_RAD: float = 0.17
@@ -103,7 +105,7 @@ def split_force_command(u: Vec3, weight_N: float, limits: CommandLimits) -> Forc
     if thrust_N < limits.thrust_min_N:
         thrust_N = limits.thrust_min_N
         limited = True
-    return ForceCommand(thrust_N, lift_N, bank_rad, limited)
+    return _new(ForceCommand, (thrust_N, lift_N, bank_rad, limited))
 
 
 class CommandNodes:

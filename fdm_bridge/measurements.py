@@ -27,6 +27,8 @@ import jsbsim
 from fdm_bridge.frames import FT_TO_M, PSF_TO_PA, Vec3, bank_jsbsim_to_guidance, frd_to_flu
 from fdm_bridge.loader import prop
 
+_new = tuple.__new__  # cheaper than NamedTuple.__new__ in the per-step path
+
 #: The sensor outputs read, in the order :meth:`MeasurementNodes.read` unpacks them.
 MEASUREMENT_PROPERTIES: tuple[str, ...] = (
     "ap/sw110/sensors/imu-t-s",  # 0
@@ -84,6 +86,7 @@ class MeasurementNodes:
 
     def __init__(self, fdm: jsbsim.FGFDMExec, origin_altitude_m: float, sim_time0_s: float) -> None:
         self._getters = tuple(prop(fdm, path).get_double_value for path in MEASUREMENT_PROPERTIES)
+        self._imu_air_getters = self._getters[1:7] + self._getters[8:10]
         self._origin_altitude_m = origin_altitude_m
         self._t0 = sim_time0_s
 
@@ -93,7 +96,7 @@ class MeasurementNodes:
             get() for get in self._getters
         ]
         m, t0 = FT_TO_M, self._t0
-        return Measurements(
+        return _new(Measurements, (
             t_s,
             round(t_imu - t0, 9),
             frd_to_flu(ax * m, ay * m, az * m),
@@ -107,7 +110,14 @@ class MeasurementNodes:
             rpm,
             bank_jsbsim_to_guidance(phi),
             theta,
-        )
+        ))
+
+    def imu_air(self) -> tuple[Vec3, Vec3, float, float]:
+        """(specific_force_flu_mps2, body_rates_flu_radps, airspeed_mps, dynamic_pressure_Pa) as :meth:`read`
+        gives them, without the other sensors and the time stamps."""
+        ax, ay, az, p, q, r, tas, qbar = [get() for get in self._imu_air_getters]
+        m = FT_TO_M
+        return frd_to_flu(ax * m, ay * m, az * m), frd_to_flu(p, q, r), tas * m, qbar * PSF_TO_PA
 
 
 __all__ = ["MEASUREMENT_PROPERTIES", "MeasurementNodes", "Measurements"]

@@ -121,12 +121,15 @@ class PlantCore:
         self._alpha_stall = cfg.alpha_stall_rad if cfg.alpha_stall_rad is not None else self.airframe.alpha_stall_rad
         v_stall = cfg.stall_speed_mps if cfg.stall_speed_mps is not None else self.airframe.V_stall_mps
         self._v_stall_fps = v_stall / FT_TO_M
+        self._bank_max, self._bank_min = cfg.bank_max_rad, -cfg.bank_max_rad
+        self._n_min, self._n_max = cfg.load_factor_min, cfg.load_factor_max
         self._stall_steps_max = int(round(cfg.stall_persist_s / self.dt_fdm_s))
         self._load_steps_max = int(round(cfg.load_persist_s / self.dt_fdm_s))
         self._stall_steps = 0
         self._load_steps = 0
         self._gust_pending = cfg.wind.gust
         self.steps = 0
+        self._t_step, self._t = 0, 0.0  # t_s of step _t_step
         self.fault_detail = ""
         # Engage with the trimmed force as the first command (bumpless).
         s0 = self.state_nodes.read(0.0, cfg.heading_rad)
@@ -141,6 +144,8 @@ class PlantCore:
         self._cache: BridgeState = s0
         self._meas_step = -1
         self._meas: Measurements = self.measurement_nodes.read(0.0)
+        self._imu_air_step = -1
+        self._imu_air = self.measurement_nodes.imu_air()
         self._derived_step = -1
         self._derived_cmd: ForceCommand | None = None
         self._derived: tuple[Vec3, Vec3, float] = ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0), 0.0)
@@ -150,7 +155,9 @@ class PlantCore:
     @property
     def t_s(self) -> float:
         """Plant time since the start, s (FDM steps times the FDM step, rounded to 1 ns)."""
-        return round(self.steps * self.dt_fdm_s, 9)
+        if self._t_step != self.steps:  # round(x, 9) costs about a microsecond: once per FDM step
+            self._t_step, self._t = self.steps, round(self.steps * self.dt_fdm_s, 9)
+        return self._t
 
     def state(self) -> BridgeState:
         """The current snapshot (computed once per FDM step, heading unwrapped to be continuous)."""
@@ -174,6 +181,14 @@ class PlantCore:
             self._meas = self.measurement_nodes.read(self.t_s)
             self._meas_step = self.steps
         return self._meas
+
+    def imu_air(self) -> tuple[Vec3, Vec3, float, float]:
+        """(specific force, body rates, airspeed, dynamic pressure) of :meth:`measurements`, read alone (what an
+        IMU and pitot reading needs, every guidance step), cached per step."""
+        if self._imu_air_step != self.steps:
+            self._imu_air = self.measurement_nodes.imu_air()
+            self._imu_air_step = self.steps
+        return self._imu_air
 
     def drag_estimate_N(self) -> float:
         """Drag the guidance is told: nominal polar at the MEASURED dynamic pressure and the commanded lift, N."""
@@ -202,20 +217,24 @@ class PlantCore:
         more than half an FDM step.
         """
         n = int(round(t_target_s / self.dt_fdm_s)) - self.steps
-        run = self.fdm.run
+        run, check = self.fdm.run, self._check
         for _ in range(n):
             if self._gust_pending is not None and self.t_s >= self._gust_pending.start_s:
                 self.wind_nodes.start_gust(self._gust_pending)
                 self._gust_pending = None
             run()
             self.steps += 1
-            fault = self._check()
+            fault = check()
             if fault is not None:
                 return fault
         return None
 
     def _check(self) -> str | None:
-        """Envelope check after one FDM step; sets ``fault_detail`` when it returns a fault."""
+        """Envelope check after one FDM step; sets ``fault_detail`` when it returns a fault.
+
+        It runs after every FDM step (the co-simulation's most frequent Python code): the limits are
+        plain attributes and the tests are comparisons, without builtin calls.
+        """
         h_ft = self._h_agl_ft()
         if (h_ft < self._ground_model_on_below_ft) is not self._ground_model_on:
             self._ground_model_on = not self._ground_model_on
@@ -223,8 +242,8 @@ class PlantCore:
         alpha = self._alpha_rad()
         vt = self._vt_fps()
         phi = self._phi_rad()
-        nz = self._nz()
-        if not (math.isfinite(h_ft) and math.isfinite(alpha) and math.isfinite(vt) and math.isfinite(phi)):
+        # x - x is +0 for every finite x and NaN for an inf or a NaN: one test for the four values
+        if (h_ft - h_ft) + (alpha - alpha) + (vt - vt) + (phi - phi) != 0.0:
             return self._fault(FAULT_DIVERGED, "NaN/inf in the JSBSim state")
         if h_ft < self._floor_ft or self._gear_fz_lbf() != 0.0:
             return self._fault(
@@ -237,15 +256,16 @@ class PlantCore:
                     FAULT_STALL,
                     f"alpha {alpha:.3f} rad, airspeed {vt * FT_TO_M:.2f} m/s for > {self.cfg.stall_persist_s} s",
                 )
-        else:
+        elif self._stall_steps:
             self._stall_steps = 0
-        if abs(phi) > self.cfg.bank_max_rad:
+        if phi > self._bank_max or phi < self._bank_min:  # |phi| > limit (phi is finite here)
             return self._fault(FAULT_BANK, f"|bank| {math.degrees(abs(phi)):.1f} deg")
-        if nz > self.cfg.load_factor_max or nz < self.cfg.load_factor_min:
+        nz = self._nz()
+        if nz > self._n_max or nz < self._n_min:
             self._load_steps += 1
             if self._load_steps > self._load_steps_max:
                 return self._fault(FAULT_LOAD, f"load factor {nz:.2f} for > {self.cfg.load_persist_s} s")
-        else:
+        elif self._load_steps:
             self._load_steps = 0
         return None
 
@@ -266,11 +286,15 @@ class PlantCore:
         inner loops' thrust estimate from rpm and airspeed, N; V_meas: measured airspeed, m/s;
         bank_ahrs: the inner loops' bank estimate (guidance sign), rad.
         """
+        return dict(zip(EXTRAS_KEYS, self.extras_values()))
+
+    def extras_values(self) -> tuple[float, ...]:
+        """The values of :meth:`extras` in the order of :data:`EXTRAS_KEYS` (the per-step log: no dict)."""
         s = self.state()
         u, c, drag_est = self.derived()
         w = s.wind_enu_mps
         surfaces = self._surface_getters
-        values = (
+        return (
             w[0],
             w[1],
             w[2],
@@ -300,7 +324,6 @@ class PlantCore:
             self._tas_meas_fps() * FT_TO_M,
             -self._phi_ahrs_rad(),  # guidance sign
         )
-        return dict(zip(EXTRAS_KEYS, values))
 
 
 #: Keys of :meth:`PlantCore.extras`, in order.

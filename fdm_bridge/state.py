@@ -31,6 +31,8 @@ from fdm_bridge.frames import FT_TO_M, LBF_TO_N, PSF_TO_PA, Vec3, body_to_ned_dc
 from fdm_bridge.loader import prop
 from guidance.model import mat_T_vec, rotation_R
 
+_new = tuple.__new__  # cheaper than NamedTuple.__new__ in the per-step path
+
 #: Property paths in the order :class:`StateNodes` reads them (one list, read in one go).
 STATE_PROPERTIES: tuple[str, ...] = (
     "position/from-start-neu-n-ft",  # 0
@@ -179,7 +181,7 @@ class StateNodes:
         m = FT_TO_M
         f = LBF_TO_N
         x0, y0, z0 = self._origin_enu_m
-        return BridgeState(
+        return _new(BridgeState, (
             t_s,
             (x0 + (e_ft - self._e0_ft) * m, y0 + (n_ft - self._n0_ft) * m, z0 + (h_ft - self._h0_ft) * m),
             (ve * m, vn * m, -vd * m),
@@ -198,7 +200,7 @@ class StateNodes:
             theta,
             nz,
             qbar_psf * PSF_TO_PA,
-        )
+        ))
 
 
 def achieved_u(state: BridgeState) -> Vec3:

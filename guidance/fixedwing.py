@@ -33,6 +33,7 @@ from typing import NamedTuple
 from guidance.model import Mat3, Vec3, mat_T_vec
 
 Row = tuple[Vec3, float]
+_new = tuple.__new__  # cheaper than NamedTuple.__new__ in the per-step path
 _EPS_W2 = 1e-6  # |w|^2 below this (m^2/s^2): no relative motion, no prediction
 
 
@@ -61,13 +62,13 @@ class Encounter(NamedTuple):
 
 def encounter(pos_m: Vec3, vel_mps: Vec3, p_j: Vec3, v_j: Vec3) -> Encounter:
     """t* = max(0, -p.w / |w|^2) and m = p + w t*."""
-    p = (pos_m[0] - p_j[0], pos_m[1] - p_j[1], pos_m[2] - p_j[2])
-    w = (vel_mps[0] - v_j[0], vel_mps[1] - v_j[1], vel_mps[2] - v_j[2])
-    ww = _dot(w, w)
-    pw = _dot(p, w)
+    p0, p1, p2 = pos_m[0] - p_j[0], pos_m[1] - p_j[1], pos_m[2] - p_j[2]
+    w0, w1, w2 = vel_mps[0] - v_j[0], vel_mps[1] - v_j[1], vel_mps[2] - v_j[2]
+    ww = w0 * w0 + w1 * w1 + w2 * w2
+    pw = p0 * w0 + p1 * w1 + p2 * w2
     t = -pw / ww if (ww > _EPS_W2 and pw < 0.0) else 0.0
-    m = (p[0] + w[0] * t, p[1] + w[1] * t, p[2] + w[2] * t)
-    return Encounter(p, w, t, m, math.sqrt(_dot(p, p)))
+    m = (p0 + w0 * t, p1 + w1 * t, p2 + w2 * t)
+    return _new(Encounter, ((p0, p1, p2), (w0, w1, w2), t, m, math.sqrt(p0 * p0 + p1 * p1 + p2 * p2)))
 
 
 def perpendicular_basis(w: Vec3) -> tuple[Vec3, Vec3]:
@@ -234,8 +235,8 @@ class FixedWingBarrier:
             if not threat:
                 side.release()
                 self.active[j] = False
-                values.append(MissValue(margin, enc.distance_m - D if enc.t_star_s <= 0.0 else math.inf,
-                                        enc.t_star_s, None))
+                values.append(_new(MissValue, (margin, enc.distance_m - D if enc.t_star_s <= 0.0 else math.inf,
+                                               enc.t_star_s, None)))
                 continue
             sd = hold_side(side, enc, lambda enc=enc, ao=ao: self._choose(ctx, enc, ao), P.min_miss_m)
             self.active[j] = True
@@ -244,7 +245,7 @@ class FixedWingBarrier:
             robust = robust_term(enc.t_star_s, kappa, P.gamma, P.Tc_s, P.c2)
             rows.append(miss_row(enc, sd, h, ctx.R, ctx.mass_kg, ctx.alpha, ctx.d_hat, ao, kappa, robust))
             idx.append(j)
-            values.append(MissValue(margin, h, enc.t_star_s, sd))
+            values.append(_new(MissValue, (margin, h, enc.t_star_s, sd)))
         self.last_rows = idx
         return values, rows
 

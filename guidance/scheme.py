@@ -30,6 +30,7 @@ from guidance.trajectories import Kinematics
 from guidance.transformed_error import clip_into_bounds, transformed_error
 
 CONTROLLERS = (*PAPER_BARRIERS, "fixedwing")
+_new = tuple.__new__  # cheaper than NamedTuple.__new__ in the per-step path
 
 
 @dataclass(frozen=True)
@@ -182,8 +183,8 @@ class SafeTrackingGuidance:
         self.boundary_clips += clipped
 
         obs_kin = [ob.motion(t) for ob in self.obstacles]
-        ctx = StepContext(t, obs.pos_m, obs.vel_mps, obs.airspeed_mps, obs.theta_rad, obs.psi_rad, R, alpha, m,
-                          d_ctl, u_d)
+        ctx = _new(StepContext, (t, obs.pos_m, obs.vel_mps, obs.airspeed_mps, obs.theta_rad, obs.psi_rad, R, alpha,
+                                 m, d_ctl, u_d))
         if self._fw:
             self._fw_set = self._fixedwing_set(obs, R, d_ctl)
         bars, rows = self.barrier.evaluate(ctx, obs_kin, self._radii)

@@ -121,6 +121,8 @@ def simulate(plant: Plant, guidance, duration_s: float, c2: float, sensors=None,
     passive = tuple(o.name for o in guidance.passive)
     extras = plant.extras
     extra_names = tuple(extras())
+    # a plant may give its extras as values in key order, which spares a dict per step
+    extras_values = getattr(plant, "extras_values", None)
     cols = column_names(len(guidance.obstacles), passive) + list(extra_names)
     log = RunLog(len(cols))
     status, detail, k = RunStatus.OK, "", 0
@@ -132,7 +134,9 @@ def simulate(plant: Plant, guidance, duration_s: float, c2: float, sensors=None,
             step = guidance.step(obs)
             u_s, u_d = step.u_s, step.u_d
             row = _row(truth, step, guidance, plant, c2, obs is truth)
-            if extra_names:
+            if extras_values is not None:
+                row += extras_values()
+            elif extra_names:
                 ex = extras()
                 row += [ex[n] for n in extra_names]
             log.append(row)

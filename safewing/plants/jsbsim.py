@@ -23,6 +23,8 @@ from guidance.interfaces import Observation
 from guidance.model import G_MPS2, Vec3, alpha_vec, mat_vec, rotation_R
 from safewing.status import RunStatus
 
+_new = tuple.__new__  # cheaper than NamedTuple.__new__ in the per-step path
+
 #: The plant's configuration (SI, guidance frame); see :class:`fdm_bridge.plant_core.JSBSimConfig`.
 JSBSimPlantConfig = JSBSimConfig
 
@@ -67,9 +69,9 @@ class JSBSimPlant:
         (docs/paper-errata.md E14).
         """
         s = self.core.state()
-        return Observation(t=s.t_s, pos_m=s.pos_enu_m, vel_mps=s.vel_enu_mps, airspeed_mps=s.airspeed_mps,
-                           theta_rad=s.theta_air_rad, psi_rad=s.psi_air_rad, accel_mps2=s.accel_enu_mps2,
-                           drag_N=self.core.drag_estimate_N())
+        # (t, pos, vel, airspeed, theta, psi, accel, drag), built without NamedTuple's keyword __new__ (per step)
+        return _new(Observation, (s.t_s, s.pos_enu_m, s.vel_enu_mps, s.airspeed_mps, s.theta_air_rad, s.psi_air_rad,
+                                  s.accel_enu_mps2, self.core.drag_estimate_N()))
 
     def true_disturbance(self) -> Vec3:
         """The lumped disturbance of eq. (3) with the commanded input, from JSBSim truth:
@@ -117,14 +119,15 @@ class JSBSimPlant:
         from safewing.sensors.types import ImuSample
 
         nom = self.core.nominal
-        last = [None]  # the step's one read of every sensor output, shared by measure and aero
+        imu_air = self.core.imu_air
+        last = [None]  # the step's one read of the IMU and pitot outputs, shared by measure and aero
 
         def measure(truth: Observation) -> Measured:
-            m = last[0] = self.measurements()
-            return Measured(ImuSample(m.specific_force_flu_mps2, m.body_rates_flu_radps), m.airspeed_mps)
+            f, w, V, _ = last[0] = imu_air()
+            return Measured(ImuSample(f, w), V)
 
         def aero(airspeed_mps: float, lift_N: float) -> tuple[float, float]:
-            qS = last[0].dynamic_pressure_Pa * nom.wing_area_m2  # SensorSuite calls measure first, every step
+            qS = last[0][3] * nom.wing_area_m2  # dynamic pressure, Pa; SensorSuite calls measure first, every step
             CL = lift_N / qS if qS > 1.0 else 0.0
             return (CL - nom.CL0) / nom.CL_alpha_per_rad, self.core.drag_estimate_N()
 
@@ -167,6 +170,10 @@ class JSBSimPlant:
         out = self.core.extras()
         out["d_ach_x"], out["d_ach_y"], out["d_ach_z"] = self._disturbances()[0]
         return out
+
+    def extras_values(self) -> tuple[float, ...]:
+        """The values of :meth:`extras` in its key order (what the per-step log reads: no dict)."""
+        return self.core.extras_values() + self._disturbances()[0]
 
 
 __all__ = ["CosineGust", "JSBSimPlant", "JSBSimPlantConfig", "WindConfig"]

@@ -26,6 +26,8 @@ from safewing.sensors.gnss import GnssParams, GnssReceiver
 from safewing.sensors.nav import NavConfig, NavFilter
 from safewing.sensors.types import GnssFix, ImuSample, NavEstimate
 
+_new = tuple.__new__  # cheaper than NamedTuple.__new__ in the per-step path
+
 
 @dataclass(frozen=True, slots=True)
 class Measured:
@@ -73,8 +75,8 @@ class SensorSuite:
         u = self.last_command()
         alpha, drag = self.aero(V, math.hypot(u[1], u[2]))
         theta, psi = air_path_angles(est.dcm_b_to_enu, alpha)
-        return Observation(t=truth.t, pos_m=est.pos_enu_m, vel_mps=est.vel_enu_mps, airspeed_mps=V,
-                           theta_rad=theta, psi_rad=psi, accel_mps2=est.accel_enu_mps2, drag_N=drag)
+        # (t, pos, vel, airspeed, theta, psi, accel, drag), built without NamedTuple's keyword __new__ (per step)
+        return _new(Observation, (truth.t, est.pos_enu_m, est.vel_enu_mps, V, theta, psi, est.accel_enu_mps2, drag))
 
 
 def start_fix(truth: Observation, t0: float, p: GnssParams, rng: np.random.Generator) -> GnssFix:
