@@ -58,6 +58,17 @@ def alpha_vec(drag_N: float, theta: float, psi: float, mass_kg: float, g: float 
     return (-k * ct * math.cos(psi), -k * ct * math.sin(psi), -k * st - g)
 
 
+def rotation_and_alpha(theta: float, psi: float, drag_N: float, mass_kg: float, g: float = G_MPS2
+                       ) -> tuple[Mat3, Vec3]:
+    """(rotation_R(theta, psi), alpha_vec(drag_N, theta, psi, mass_kg, g)) with their sines and cosines computed
+    once: the same numbers as the two calls (the guidance and the plant need both every step)."""
+    ct, st = math.cos(theta), math.sin(theta)
+    cp, sp = math.cos(psi), math.sin(psi)
+    k = drag_N / mass_kg
+    R = ((ct * cp, -st * cp, -sp), (ct * sp, -st * sp, cp), (st, ct, 0.0))
+    return R, (-k * ct * cp, -k * ct * sp, -k * st - g)
+
+
 class StateDisturbance(NamedTuple):
     """The six disturbance channels of eqs. (1)-(2) at one instant, and the time derivatives of d_x, d_y,
     d_z that the lumped disturbance (3) needs."""

@@ -20,7 +20,7 @@ from guidance.barriers import PAPER_BARRIERS, PaperBarrier
 from guidance.fixedwing import FixedWingBarrier, MissParams
 from guidance.inner_loop_model import InnerLoopModel
 from guidance.interfaces import GuidanceStep, Observation, Observer, Obstacle, ObstacleBarrier, StepContext
-from guidance.model import Vec3, alpha_vec, mat_T_vec, mat_vec, rotation_R
+from guidance.model import Vec3, mat_T_vec, mat_vec, rotation_and_alpha
 from guidance.observers import OBSERVERS
 from guidance.performance import PolynomialPerformance
 from guidance.ppc import ppc_force_axis, virtual_velocity_axis
@@ -156,13 +156,12 @@ class SafeTrackingGuidance:
     def step(self, obs: Observation) -> GuidanceStep:
         """One guidance step on what the plant's sensors report; the safe input is `.u_s`."""
         m, t = self.p.mass_kg, obs.t
-        R = rotation_R(obs.theta_rad, obs.psi_rad)
-        alpha = alpha_vec(obs.drag_N, obs.theta_rad, obs.psi_rad, m)
+        R, alpha = rotation_and_alpha(obs.theta_rad, obs.psi_rad, obs.drag_N, m)
         um, up = self.u_model, self.u_prev
         fu = mat_vec(R, um)
         f_prev = (fu[0] / m + alpha[0], fu[1] / m + alpha[1], fu[2] / m + alpha[2])
         d_hat = self.observer.estimate(obs.vel_mps, obs.accel_mps2, f_prev)
-        d_hat_passive = [o.estimate(obs.vel_mps, obs.accel_mps2, f_prev) for o in self.passive]
+        d_hat_passive = [o.estimate(obs.vel_mps, obs.accel_mps2, f_prev) for o in self.passive] if self.passive else []
         # the same estimate stated against the commanded input, the d of eq. (3) the log compares it with:
         # d_cmd = v' - R u_prev/m - alpha = d_model + R (u_model - u_prev)/m (zero shift without a lag model)
         if um != up:

@@ -7,7 +7,15 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from guidance.model import StateDisturbance, alpha_vec, compact_accel, lumped_disturbance, point_mass_rates, rotation_R
+from guidance.model import (
+    StateDisturbance,
+    alpha_vec,
+    compact_accel,
+    lumped_disturbance,
+    point_mass_rates,
+    rotation_and_alpha,
+    rotation_R,
+)
 from safewing.disturbances import DisturbanceField, SineSum
 
 angle = st.floats(-1.3, 1.3)
@@ -19,6 +27,12 @@ def test_R_is_orthogonal(theta, psi):
     assert np.allclose(R @ R.T, np.eye(3), atol=1e-12)
     # columns: along the path, lift at zero bank, horizontal toward increasing psi (left-handed set)
     assert np.linalg.det(R) == pytest.approx(-1.0)
+
+
+@given(theta=st.floats(-4, 4), psi=st.floats(-7, 7), D=st.floats(0, 100), m=st.floats(0.5, 20))
+def test_rotation_and_alpha_gives_the_same_numbers_as_the_two_functions(theta, psi, D, m):
+    R, alpha = rotation_and_alpha(theta, psi, D, m, 9.7)
+    assert R == rotation_R(theta, psi) and alpha == alpha_vec(D, theta, psi, m, 9.7)  # exact, not approx
 
 
 @settings(max_examples=100, deadline=None)

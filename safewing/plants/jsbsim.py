@@ -20,7 +20,7 @@ from __future__ import annotations
 from fdm_bridge.plant_core import JSBSimConfig, PlantCore
 from fdm_bridge.wind import CosineGust, WindConfig
 from guidance.interfaces import Observation
-from guidance.model import G_MPS2, Vec3, alpha_vec, mat_vec, rotation_R
+from guidance.model import G_MPS2, Vec3, mat_vec, rotation_and_alpha
 from safewing.status import RunStatus
 
 _new = tuple.__new__  # cheaper than NamedTuple.__new__ in the per-step path
@@ -94,8 +94,7 @@ class JSBSimPlant:
         if self._dist_key != key:
             s = core.state()
             u_ach, u_cmd, drag_est = core.derived()
-            R = rotation_R(s.theta_air_rad, s.psi_air_rad)
-            al = alpha_vec(drag_est, s.theta_air_rad, s.psi_air_rad, self.mass_kg, self.g_mps2)
+            R, al = rotation_and_alpha(s.theta_air_rad, s.psi_air_rad, drag_est, self.mass_kg, self.g_mps2)
             a, m = s.accel_enu_mps2, self.mass_kg
             base = (a[0] - al[0], a[1] - al[1], a[2] - al[2])
             f_ach, f_cmd = mat_vec(R, u_ach), mat_vec(R, u_cmd)
