@@ -139,9 +139,9 @@ class SafetyQP:
     """The safety filter's solver: any number of rows per call (the PIQP problems are set up again whenever
     their shape changes: PIQP's update() with another shape keeps the old problem and answers it)."""
 
-    def __init__(self, n_rows: int = 0, soft_linear_weight: float = 1e6, soft_quadratic_weight: float = 1e4,
+    def __init__(self, soft_linear_weight: float = 1e6, soft_quadratic_weight: float = 1e4,
                  time_solves: bool = False) -> None:
-        del n_rows  # accepted for older callers; the QP sizes itself on every call
+        # no row count: the QP sets itself up again whenever a call brings another shape
         self.time_solves = time_solves
         self.solve_times_s: list[float] = []
         self._w1, self._w2 = soft_linear_weight, soft_quadratic_weight

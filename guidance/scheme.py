@@ -122,8 +122,7 @@ class SafeTrackingGuidance:
         self.passive: list[Observer] = [make_observer(n, params, params.compare_observer_options.get(n, {}))
                                         for n in params.compare_observers]
         self.barrier = make_barrier(params)
-        n_env = 6 if params.envelope is not None else 0  # 2 airspeed rows + 4 input rows
-        self.qp = SafetyQP(len(self.obstacles) + n_env, time_solves=time_qp)
+        self.qp = SafetyQP(time_solves=time_qp)
         self.envelope_events = 0
         self.relax = [RelaxationAxis()] * 3
         self.ppf_u: list[PolynomialPerformance] = []

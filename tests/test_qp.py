@@ -13,14 +13,14 @@ unit = st.floats(-1, 1, allow_nan=False)
 
 
 def test_returns_u_d_when_no_row_is_active():
-    qp = SafetyQP(2)
+    qp = SafetyQP()
     u_d = (50.0, 10.0, -5.0)
     u, status = qp.solve(u_d, [((0.2, 0.0, 0.0), 0.0), ((0.0, 0.1, 0.1), -100.0)], LO, HI)
     assert u == u_d and status == QPStatus.SKIP
 
 
 def test_box_only_is_a_clip():
-    u, status = SafetyQP(1).solve((500.0, 0.0, -300.0), [((0.2, 0.0, 0.0), 0.0)], LO, HI)
+    u, status = SafetyQP().solve((500.0, 0.0, -300.0), [((0.2, 0.0, 0.0), 0.0)], LO, HI)
     assert u == (200.0, 0.0, -100.0) and status == QPStatus.CLIP
 
 
@@ -30,7 +30,7 @@ def test_box_only_is_a_clip():
        u_d=st.tuples(st.floats(-300, 300), st.floats(-300, 300), st.floats(-300, 300)))
 def test_solution_satisfies_every_row_and_is_optimal(a, b, u_d):
     rows = [(tuple(x / 5.0 for x in aj), bj) for aj, bj in zip(a, b)]
-    qp = SafetyQP(len(rows))
+    qp = SafetyQP()
     u, status = qp.solve(u_d, rows, LO, HI)
     assert all(LO[i] - 1e-6 <= u[i] <= HI[i] + 1e-6 for i in range(3))
     if status in (QPStatus.SKIP, QPStatus.CLIP, QPStatus.SOLVED):
@@ -54,7 +54,7 @@ def test_solution_satisfies_every_row_and_is_optimal(a, b, u_d):
 
 def test_infeasible_rows_fall_back_to_soft_qp_with_hard_box():
     rows = [((0.2, 0.0, 0.0), 1000.0), ((0.0, 0.2, 0.0), 5.0)]  # the first needs T = 5000 N > 200 N
-    u, status = SafetyQP(2).solve((50.0, 0.0, 0.0), rows, LO, HI)
+    u, status = SafetyQP().solve((50.0, 0.0, 0.0), rows, LO, HI)
     assert status == QPStatus.SOFT
     assert u[0] == pytest.approx(200.0, abs=1e-4)  # as close as the box allows
     assert 0.2 * u[1] >= 5.0 - 1e-4  # the satisfiable row still holds
@@ -63,7 +63,7 @@ def test_infeasible_rows_fall_back_to_soft_qp_with_hard_box():
 def test_any_row_count_is_accepted_per_call():
     """The QP sizes itself: a caller cannot mis-size it (controller ppc with an envelope used to size it for
     obstacle rows it never added, and the first PIQP step raised)."""
-    qp = SafetyQP(8)
+    qp = SafetyQP()
     rows = [((0.2, 0.0, 0.0), 30.0), ((0.0, 0.2, 0.0), 20.0)]  # u_d violates both: PIQP
     u, status = qp.solve((50.0, 0.0, 0.0), rows, LO, HI)
     assert status == QPStatus.SOLVED
@@ -94,7 +94,7 @@ def test_ppc_with_envelope_runs(tmp_path):
 def test_soft_qp_is_set_up_again_when_its_shape_changes():
     """Same total row count, another barrier/hard split: the soft problem has another shape. PIQP keeps the
     old problem on a wrong-shape update and answers it; the QP must set it up again."""
-    qp = SafetyQP(2)
+    qp = SafetyQP()
     r_bad = ((0.2, 0.0, 0.0), 1000.0)  # needs T = 5000 N: infeasible, soft
     _, s1 = qp.solve((50.0, 0.0, 0.0), [r_bad], LO, HI, hard_rows=[((0.0, 0.0, 1.0), -100.0)])
     assert s1 == QPStatus.SOFT
@@ -106,7 +106,7 @@ def test_soft_qp_is_set_up_again_when_its_shape_changes():
 def test_after_an_infeasible_step_a_feasible_one_is_labelled_what_it_is():
     """After an infeasible step the soft QP is solved alone; it returns the hard optimum when one exists, but
     it is the soft QP's answer: labelled SOFT (with its slack), and the next step tries the hard QP again."""
-    qp = SafetyQP(1)
+    qp = SafetyQP()
     _, s1 = qp.solve((50.0, 0.0, 0.0), [((0.2, 0.0, 0.0), 1000.0)], LO, HI)
     assert s1 == QPStatus.SOFT and qp.last_max_slack > 900.0
     rows = [((0.2, 0.0, 0.0), 30.0), ((0.0, 0.2, 0.0), 20.0)]  # feasible now: T >= 150 N, u2 >= 100 N
@@ -125,14 +125,14 @@ ROWS2 = [((0.2, 0.0, 0.0), 30.0), ((0.0, 0.2, 0.0), 20.0)]  # T >= 150 N and u2 
 def test_a_far_obstacle_row_never_drops_the_others(far):
     """A row that every input satisfies but with a huge coefficient (an obstacle 1e12-1e20 m away) made PIQP
     fail, and the QP returned clip(u_d) with no row at all. The real rows must hold, and the step is SOLVED."""
-    u, status = SafetyQP(3).solve((50.0, 0.0, 0.0), ROWS2 + [((0.0, 0.1, 0.17), far)], LO, HI)
+    u, status = SafetyQP().solve((50.0, 0.0, 0.0), ROWS2 + [((0.0, 0.1, 0.17), far)], LO, HI)
     assert status == QPStatus.SOLVED
     assert u[0] == pytest.approx(150.0, abs=1e-4) and u[1] == pytest.approx(100.0, abs=1e-4)
 
 
 def test_a_hopeless_huge_row_is_soft_and_the_others_hold():
     rows = ROWS2 + [((0.0, 0.0, 0.2), 1e20)]  # needs u3 = 5e20 N: no input helps
-    u, status = SafetyQP(3).solve((50.0, 0.0, 0.0), rows, LO, HI)
+    u, status = SafetyQP().solve((50.0, 0.0, 0.0), rows, LO, HI)
     assert status == QPStatus.SOFT
     assert u[2] == pytest.approx(HI[2], abs=1e-3)  # as far as the box allows
     assert 0.2 * u[0] >= 30.0 - 1e-3 and 0.2 * u[1] >= 20.0 - 1e-3
@@ -141,7 +141,7 @@ def test_a_hopeless_huge_row_is_soft_and_the_others_hold():
 @pytest.mark.parametrize("bad", [((np.nan, 0.0, 0.0), 1.0), ((0.2, 0.0, 0.0), np.nan), ((np.inf, 0.0, 0.0), 1.0)])
 def test_a_non_finite_row_is_an_error_not_a_satisfied_row(bad):
     with pytest.raises(FloatingPointError, match="not finite"):
-        SafetyQP(3).solve((50.0, 0.0, 0.0), ROWS2 + [bad], LO, HI)
+        SafetyQP().solve((50.0, 0.0, 0.0), ROWS2 + [bad], LO, HI)
 
 
 class _Failing:
