@@ -194,6 +194,7 @@ class MissParams:
     c_pt: float = 2.0
     c2: float = 10.0  # s^4/m: the weight of V_d in h^d = h - c2 V_d
     buffer_m: float = 2.0
+    nav_sigma_k: float = 2.0  # position 1-sigmas (along the held side) added to D: the estimate's uncertainty
     min_miss_m: float = 1.0
     n_sides: int = 24
 
@@ -202,6 +203,12 @@ class MissParams:
         """kappa below pi/(gamma Tc) keeps beta of the robust term >= pi/(2 gamma Tc) > 0 (Theorem 3's 2 pi -
         gamma Tc c3 > 0 with c3 -> kappa)."""
         return math.pi / (self.gamma * self.Tc_s)
+
+
+def sigma_along(s: Vec3, sigma_m: Vec3) -> float:
+    """1-sigma of the position error along the unit vector s, for independent per-axis errors of 1-sigma
+    `sigma_m` (docs/fixedwing.md F2): the part of the navigation error that shortens the miss along the side."""
+    return math.sqrt((s[0] * sigma_m[0]) ** 2 + (s[1] * sigma_m[1]) ** 2 + (s[2] * sigma_m[2]) ** 2)
 
 
 @dataclass
@@ -240,7 +247,8 @@ class FixedWingBarrier:
                 continue
             sd = hold_side(side, enc, lambda enc=enc, ao=ao: self._choose(ctx, enc, ao), P.min_miss_m)
             self.active[j] = True
-            h = _dot(sd, enc.m) - D
+            # D holds the buffer for tracking and gusts; the estimate's own uncertainty along the side comes on top
+            h = _dot(sd, enc.m) - D - P.nav_sigma_k * sigma_along(sd, ctx.pos_sigma_m)
             kappa = gain(h, enc.t_star_s, P.k_per_s, P.c_pt, P.kappa_cap)
             robust = robust_term(enc.t_star_s, kappa, P.gamma, P.Tc_s, P.c2)
             rows.append(miss_row(enc, sd, h, ctx.R, ctx.mass_kg, ctx.alpha, ctx.d_hat, ao, kappa, robust))

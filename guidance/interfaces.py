@@ -29,6 +29,7 @@ class Observation(NamedTuple):
     psi_rad: float  # heading of R
     accel_mps2: Vec3  # inertial acceleration v' (what the PTDO's e_d' needs)
     drag_N: float  # the guidance's drag estimate for alpha of eq. (3)
+    pos_sigma_m: Vec3 = (0.0, 0.0, 0.0)  # 1-sigma per axis of pos_m as the sensors report it; 0 = exact
 
 
 @dataclass(frozen=True)
@@ -65,6 +66,7 @@ class StepContext(NamedTuple):
     mass_kg: float
     d_hat: Vec3  # the active observer's estimate
     u_d: Vec3  # the tracking controller's nominal input, eq. (33)
+    pos_sigma_m: Vec3 = (0.0, 0.0, 0.0)  # the observation's position 1-sigma per axis (navigation uncertainty)
 
 
 class Observer(Protocol):

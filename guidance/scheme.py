@@ -43,6 +43,7 @@ class FixedWingParams:
     c_pt: float = 2.0
     c2_s4pm: float = 10.0
     buffer_m: float = 2.0
+    nav_sigma_k: float = 2.0
     k_theta_per_s: float = 0.5
     flight_path_fraction: float = 0.8
     thrust_weight: float = 10.0
@@ -99,7 +100,7 @@ def make_barrier(p: GuidanceParams) -> ObstacleBarrier:
     if p.controller == "fixedwing":
         f = p.fixedwing
         return FixedWingBarrier(MissParams(p.r_s_m, p.gamma, p.Tc_s, f.horizon_s, f.activation_m, f.k_per_s,
-                                           f.c_pt, f.c2_s4pm, f.buffer_m))
+                                           f.c_pt, f.c2_s4pm, f.buffer_m, f.nav_sigma_k))
     kappa = barriers.robust_margin(p.gamma, p.Tc_s, p.c2, p.c3)
     return PaperBarrier(p.controller, p.c1, p.c3, p.r_s_m, kappa, p.d_bar_mps2)
 
@@ -182,7 +183,7 @@ class SafeTrackingGuidance:
 
         obs_kin = [ob.motion(t) for ob in self.obstacles]
         ctx = _new(StepContext, (t, obs.pos_m, obs.vel_mps, obs.airspeed_mps, obs.theta_rad, obs.psi_rad, R, alpha,
-                                 m, d_ctl, u_d))
+                                 m, d_ctl, u_d, obs.pos_sigma_m))
         if self._fw:
             self._fw_set = self._fixedwing_set(obs, R, d_ctl)
         bars, rows = self.barrier.evaluate(ctx, obs_kin, self._radii)

@@ -366,6 +366,7 @@ class FixedWingCfg(Strict):
     c_pt: Annotated[Real, Field(ge=0)] = 2.0  # prescribed-time term: the deficit closes before the encounter
     c2_s4pm: PositiveFloat = 10.0  # weight of V_d in h^d = h - c2 V_d (PTDO robustness)
     buffer_m: Annotated[Real, Field(ge=0)] = 2.0  # extra predicted miss beyond r_j + r_s
+    nav_sigma_k: Annotated[Real, Field(ge=0, le=10)] = 2.0  # plus this many position 1-sigmas along the side
     k_theta_per_s: PositiveFloat = 0.5  # flight-path-angle barrier rate
     flight_path_fraction: Annotated[Real, Field(gt=0, le=1)] = 0.8  # of the sustainable climb/dive angles
     thrust_weight: PositiveFloat = 10.0  # QP cost of a thrust change relative to a lift change (avoid by lift)

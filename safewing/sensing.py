@@ -30,14 +30,16 @@ class SensorModel:
     def __call__(self, obs: Observation) -> Observation:
         if self.identity:
             return obs
-        p, v, a = obs.pos_m, obs.vel_mps, obs.accel_mps2
+        p, v, a, sig = obs.pos_m, obs.vel_mps, obs.accel_mps2, obs.pos_sigma_m
         if self.noisy:
             n = self.rng.standard_normal(9).tolist()
             sp, sv, sa = self.sig
             p = (p[0] + sp * n[0], p[1] + sp * n[1], p[2] + sp * n[2])
             v = (v[0] + sv * n[3], v[1] + sv * n[4], v[2] + sv * n[5])
             a = (a[0] + sa * n[6], a[1] + sa * n[7], a[2] + sa * n[8])
-        return obs._replace(pos_m=p, vel_mps=v, accel_mps2=a, drag_N=obs.drag_N * self.drag_scale)
+            if sp > 0.0:  # the noise added here is known: it adds to what the position already carried
+                sig = (math.hypot(sig[0], sp), math.hypot(sig[1], sp), math.hypot(sig[2], sp))
+        return obs._replace(pos_m=p, vel_mps=v, accel_mps2=a, drag_N=obs.drag_N * self.drag_scale, pos_sigma_m=sig)
 
 
 class ActuatorLag:

@@ -18,6 +18,7 @@ from guidance.fixedwing import (
     miss_row,
     perpendicular_basis,
     robust_term,
+    sigma_along,
 )
 from guidance.fixedwing_backup import InputSet, authority, backup_input
 from guidance.interfaces import StepContext
@@ -132,6 +133,32 @@ def _ctx(pos, vel, d_hat=(0.0, 0.0, 0.0), drag=6.7):
     R = rotation_R(th, ps)
     alpha = alpha_vec(drag, th, ps, M)
     return StepContext(0.0, pos, vel, V, th, ps, R, alpha, M, d_hat, (drag, M * G_MPS2 * math.cos(th), 0.0))
+
+
+@pytest.mark.parametrize("sigma", [(1.2, 1.2, 2.5), (0.0, 0.0, 4.0), (3.0, 0.5, 0.0)])
+def test_navigation_sigma_shrinks_h_by_k_sigmas_along_the_side(sigma):
+    """h = s.m - D - k sigma_s, sigma_s the position 1-sigma along the held side s: with the estimate's
+    uncertainty the barrier asks for k sigma_s more miss, and for nothing more when the estimate is exact."""
+    geo = dict(pos=(0.0, 0.0, 150.0), vel=(20.0, 0.0, 0.0))
+    threat = [((300.0, 3.0, 152.0), (-10.0, 0.0, 0.0), (0.0, 0.0, 0.0))]
+    exact = FixedWingBarrier(P).evaluate(_ctx(**geo), threat, [10.0])[0][0]
+    ctx = _ctx(**geo)._replace(pos_sigma_m=sigma)
+    vals, rows = FixedWingBarrier(P).evaluate(ctx, threat, [10.0])
+    s = vals[0].side
+    expected = P.nav_sigma_k * math.sqrt(sum((si * gi) ** 2 for si, gi in zip(s, sigma)))
+    assert s == exact.side and len(rows) == 1
+    assert exact.h - vals[0].h == pytest.approx(expected, rel=1e-12, abs=1e-12)
+    assert vals[0].margin == exact.margin  # the geometric clearance does not depend on the estimate's sigma
+    if expected > 0.0:
+        assert vals[0].h < exact.h
+
+
+def test_a_vertical_side_pays_for_the_vertical_sigma_only():
+    """sigma_along weights each axis by the side's component: a climb side reads the vertical sigma."""
+    assert sigma_along((0.0, 0.0, 1.0), (5.0, 5.0, 2.0)) == pytest.approx(2.0)
+    assert sigma_along((0.0, 1.0, 0.0), (5.0, 3.0, 2.0)) == pytest.approx(3.0)
+    c = math.sqrt(0.5)
+    assert sigma_along((0.0, c, c), (0.0, 3.0, 4.0)) == pytest.approx(math.sqrt(0.5 * 9 + 0.5 * 16))
 
 
 LO, HI = (0.0, 0.0, -80.0), (40.0, 150.0, 80.0)  # a small airframe's force box, N

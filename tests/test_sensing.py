@@ -28,6 +28,14 @@ def test_noise_statistics_and_seeding():
     assert np.mean(xa[:, 2]) == pytest.approx(3.0, abs=0.05)
 
 
+def test_position_noise_is_reported_as_the_observations_sigma():
+    """The noise this model adds is known: pos_sigma_m carries it (in quadrature with what was there)."""
+    assert SensorModel(0.5, seed=1)(OBS).pos_sigma_m == (0.5, 0.5, 0.5)
+    carried = OBS._replace(pos_sigma_m=(1.2, 1.2, 0.0))
+    assert SensorModel(0.5, seed=1)(carried).pos_sigma_m == pytest.approx((1.3, 1.3, 0.5))
+    assert SensorModel(vel_noise_mps=0.1, seed=1)(OBS).pos_sigma_m == (0.0, 0.0, 0.0)
+
+
 def test_drag_scale():
     assert SensorModel(drag_scale=1.2)(OBS).drag_N == pytest.approx(36.0)
 

@@ -93,3 +93,26 @@ def test_bad_sensor_input_is_one_line_exit_2(tmp_path, capsys, sensors, needle):
     assert len(err) == 1 and needle in err[0] and str(p) in err[0]
 
 
+
+
+def test_the_estimate_carries_its_position_sigma_and_an_outage_grows_it():
+    """The guidance is told how uncertain the position is: the navigation estimate's 1-sigma per axis, at least
+    the receiver's reported accuracy, vertical worse than horizontal, growing through a GNSS outage."""
+    from safewing.build import build_links, build_run
+    from safewing.sensors.gnss import GNSS_GRADES
+
+    sc = make_scenario(duration_s=12.0, obstacles=[], sensors={"grade": "typical", "gnss_outages_s": [[4.0, 8.0]]})
+    plant, g, _, _ = build_run(sc)
+    reads, _ = build_links(sc, plant, g)
+    truth, dt = plant.observe(), 1.0 / sc.guidance.rate_hz
+    assert truth.pos_sigma_m == (0.0, 0.0, 0.0)  # the plant's own state is exact
+    sigma = {}
+    for k in range(int(10.0 / dt)):
+        t = k * dt
+        moved = truth._replace(t=t, pos_m=tuple(p + v * t for p, v in zip(truth.pos_m, truth.vel_mps)))
+        sigma[k] = reads(moved).pos_sigma_m
+    rx = GNSS_GRADES["typical"]
+    before, late_in_outage, after = sigma[int(3.9 / dt)], sigma[int(7.9 / dt)], sigma[int(9.9 / dt)]
+    assert before[0] >= rx.sigma_pos_h_m and before[2] >= rx.sigma_pos_v_m and before[2] > before[0]
+    assert late_in_outage[0] > before[0] and late_in_outage[2] > before[2]
+    assert after[0] < late_in_outage[0]

@@ -24,6 +24,7 @@ from guidance.model import G_MPS2, Vec3, mat_vec, rotation_and_alpha
 from safewing.status import RunStatus
 
 _new = tuple.__new__  # cheaper than NamedTuple.__new__ in the per-step path
+_EXACT: Vec3 = (0.0, 0.0, 0.0)  # the FDM's own state: no position uncertainty
 
 #: The plant's configuration (SI, guidance frame); see :class:`fdm_bridge.plant_core.JSBSimConfig`.
 JSBSimPlantConfig = JSBSimConfig
@@ -69,9 +70,9 @@ class JSBSimPlant:
         (docs/paper-errata.md E14).
         """
         s = self.core.state()
-        # (t, pos, vel, airspeed, theta, psi, accel, drag), built without NamedTuple's keyword __new__ (per step)
+        # (t, pos, vel, airspeed, theta, psi, accel, drag, pos sigma), without NamedTuple's keyword __new__
         return _new(Observation, (s.t_s, s.pos_enu_m, s.vel_enu_mps, s.airspeed_mps, s.theta_air_rad, s.psi_air_rad,
-                                  s.accel_enu_mps2, self.core.drag_estimate_N()))
+                                  s.accel_enu_mps2, self.core.drag_estimate_N(), _EXACT))
 
     def true_disturbance(self) -> Vec3:
         """The lumped disturbance of eq. (3) with the commanded input, from JSBSim truth:

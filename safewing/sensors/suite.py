@@ -75,8 +75,9 @@ class SensorSuite:
         u = self.last_command()
         alpha, drag = self.aero(V, math.hypot(u[1], u[2]))
         theta, psi = air_path_angles(est.dcm_b_to_enu, alpha)
-        # (t, pos, vel, airspeed, theta, psi, accel, drag), built without NamedTuple's keyword __new__ (per step)
-        return _new(Observation, (truth.t, est.pos_enu_m, est.vel_enu_mps, V, theta, psi, est.accel_enu_mps2, drag))
+        # (t, pos, vel, airspeed, theta, psi, accel, drag, pos sigma), without NamedTuple's keyword __new__
+        return _new(Observation, (truth.t, est.pos_enu_m, est.vel_enu_mps, V, theta, psi, est.accel_enu_mps2, drag,
+                                  est.sigma_pos_enu_m))
 
 
 def start_fix(truth: Observation, t0: float, p: GnssParams, rng: np.random.Generator) -> GnssFix:
