@@ -165,6 +165,21 @@ def envelope_rows(env: envelope.EnvelopeParams, V: float, theta: float, drag_N: 
             + envelope.flight_path_rows(env, V, theta, d_normal, fp_limits, k_theta))
 
 
+def energy_hold_target(env: envelope.EnvelopeParams, u_d: Vec3, V: float, theta: float, d_along_mps2: float,
+                       V_ref_mps: float, T_max_N: float) -> Vec3:
+    """The QP's target while a threat is active: u_d with at least the thrust that holds the energy,
+    T >= D(L_d) + m g sin(theta) - m d_V - m k_V (V - V_ref) (V' >= -k_V (V - V_ref), the V_min row's form with
+    the path's speed), capped at the box. Why: the rows pull lift, the thrust weight keeps T at u_d's, and u_d's
+    thrust is the tracker's (idle when the aircraft is ahead of the path); an avoidance climb on idle thrust
+    spends the speed the later rows need (docs/fixedwing.md, F9)."""
+    m = env.mass_kg
+    L = math.hypot(u_d[1], u_d[2])
+    drag = envelope.polar_drag_N(env, V, L) if env.CD0 is not None and env.K is not None else 0.0
+    T_hold = drag + m * env.g_mps2 * math.sin(theta) - m * d_along_mps2 - m * env.k_V_per_s * (V - V_ref_mps)
+    T = min(T_hold, T_max_N)
+    return u_d if T <= u_d[0] else (T, u_d[1], u_d[2])
+
+
 def _scaled(rows: list[Row], k: float) -> list[Row]:
     return [((a[0] * k, a[1], a[2]), b) for a, b in rows]
 

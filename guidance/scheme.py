@@ -47,6 +47,7 @@ class FixedWingParams:
     k_theta_per_s: float = 0.5
     flight_path_fraction: float = 0.8
     thrust_weight: float = 10.0
+    hold_energy: bool = True
 
 
 @dataclass(frozen=True)
@@ -186,6 +187,7 @@ class SafeTrackingGuidance:
                                  m, d_ctl, u_d, obs.pos_sigma_m))
         if self._fw:
             self._fw_set = self._fixedwing_set(obs, R, d_ctl)
+            self._v_ref = math.sqrt(pd_dot[0] * pd_dot[0] + pd_dot[1] * pd_dot[1] + pd_dot[2] * pd_dot[2])
         bars, rows = self.barrier.evaluate(ctx, obs_kin, self._radii)
         avoiding = False
         for a, b in rows:
@@ -246,7 +248,12 @@ class SafeTrackingGuidance:
             lo, hi, hard, _ = self._fw_set
             if self.p.envelope is not None:
                 self.envelope_events += envelope.violates(u_d, lo, hi, hard)
-            u_s, status = fixedwing_backup.fixedwing_step(self.qp, self.barrier, u_d, rows, lo, hi, hard, R,
+            target = u_d
+            if rows and self.p.envelope is not None and self.p.fixedwing.hold_energy:
+                d_along = R[0][0] * d_hat[0] + R[1][0] * d_hat[1] + R[2][0] * d_hat[2]  # first column of R
+                target = fixedwing_backup.energy_hold_target(self.p.envelope, u_d, obs.airspeed_mps, obs.theta_rad,
+                                                             d_along, self._v_ref, hi[0])
+            u_s, status = fixedwing_backup.fixedwing_step(self.qp, self.barrier, target, rows, lo, hi, hard, R,
                                                           self.p.fixedwing.thrust_weight)
             return u_s, status, lo, hi
         lo, hi = self._box(obs.airspeed_mps)

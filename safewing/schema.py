@@ -370,6 +370,7 @@ class FixedWingCfg(Strict):
     k_theta_per_s: PositiveFloat = 0.5  # flight-path-angle barrier rate
     flight_path_fraction: Annotated[Real, Field(gt=0, le=1)] = 0.8  # of the sustainable climb/dive angles
     thrust_weight: PositiveFloat = 10.0  # QP cost of a thrust change relative to a lift change (avoid by lift)
+    hold_energy: bool = True  # in an active threat, thrust at least holds the path's speed (docs/fixedwing.md F9)
 
 
 class GuidanceCfg(Strict):

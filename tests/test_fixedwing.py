@@ -317,3 +317,22 @@ def test_backup_with_conflicting_envelope_rows_is_still_an_input():
     assert u == backup_input(U, rotation_R(0.0, 0.0), (0.0, -1.0, 0.0), (6.7, 58.9, 0.0))
     assert all(LO[i] - 1e-9 <= u[i] <= HI[i] + 1e-9 for i in range(3))
     assert u[1] == pytest.approx(90.0, abs=0.1)  # both rows lowered by ~30 N: the gap closes at u2 = 90
+
+
+@pytest.mark.parametrize("hold", [True, False])
+def test_an_avoidance_climb_keeps_its_energy(hold):
+    """scenarios/jsbsim/encounter_crossing_climb.yaml (encounter campaign run 1189): with the energy hold (F9)
+    the crossing intruder is passed; without it the climb on the tracker's idle thrust spends the speed, the rows
+    go infeasible and the aircraft hits the intruder, as it did in the campaign."""
+    from safewing.runner import run_scenario
+    from safewing.scenario import deep_merge, load_scenario_dict, validate_scenario
+    from tests.conftest import ROOT
+
+    path = str(ROOT / "scenarios/jsbsim/encounter_crossing_climb.yaml")
+    d = deep_merge(load_scenario_dict(path), {"duration_s": 28, "guidance": {"fixedwing": {"hold_energy": hold}}})
+    _, s = run_scenario(validate_scenario(d, path))
+    assert s["status"] == "ok", s["detail"]
+    if hold:
+        assert s["safety"] == "clear" and min(s["min_margin"]) > 2.0, s["min_margin"]
+    else:
+        assert s["safety"] == "collision"

@@ -94,3 +94,22 @@ def test_every_hard_row_can_be_met_inside_the_envelope(V, frac):
     rows = (input_rows(ENV, V) + airspeed_rows_at_lift(ENV, V, theta, 0.0, 0.0)
             + flight_path_rows(ENV, V, theta, 0.0, (th_min, th_max), 0.5))
     assert len(InputSet(lo, hi, rows).vertices) > 0
+
+
+@pytest.mark.parametrize("V, theta, V_ref", [(25.7, 0.3, 20.0), (17.0, 0.4, 20.0), (20.0, 0.0, 20.0),
+                                             (15.0, -0.2, 20.0)])
+def test_energy_hold_target_keeps_speed_decay_at_the_v_min_rows_rate(V, theta, V_ref):
+    """In an active threat the QP's target thrust T holds V' >= -k_V (V - V_ref) at u_d's lift (F9): never below
+    u_d's own thrust, never above the box, and lift untouched."""
+    from guidance.fixedwing_backup import energy_hold_target
+
+    u_d = (0.0, 70.0, 10.0)  # an idle-thrust tracker input, as in the encounter where the climb spent the speed
+    T_max = float(AF.thrust_max_N(V))
+    T, u2, u3 = energy_hold_target(ENV, u_d, V, theta, 0.0, V_ref, T_max)
+    assert (u2, u3) == u_d[1:] and u_d[0] <= T <= T_max
+    V_dot = (T - polar_drag_N(ENV, V, math.hypot(u2, u3))) / ENV.mass_kg - ENV.g_mps2 * math.sin(theta)
+    if T < T_max and T > u_d[0]:
+        assert V_dot == pytest.approx(-ENV.k_V_per_s * (V - V_ref), abs=1e-9)
+    elif T == T_max:
+        assert V_dot < -ENV.k_V_per_s * (V - V_ref)  # the most thrust there is
+    assert energy_hold_target(ENV, (T_max, 70.0, 10.0), V, theta, 0.0, V_ref, T_max) == (T_max, 70.0, 10.0)
