@@ -139,6 +139,7 @@ class SafeTrackingGuidance:
         self.boundary_clips = 0
         self.qp_counts = [0] * len(QPStatus)
         self._fw = params.controller == "fixedwing"
+        self._v_hold = 0.0  # the airspeed the energy hold keeps during a threat (0: no threat active)
         self._fw_set: tuple | None = None  # (lo, hi, hard rows, InputSet) of the current step
         # anti-windup (fixedwing only): Theorem 1 assumes |H| <= b_bar; bound H at what the box can differ by
         self._H_bound_N = math.dist(params.u_min, params.u_max) if self._fw else None
@@ -249,10 +250,14 @@ class SafeTrackingGuidance:
             if self.p.envelope is not None:
                 self.envelope_events += envelope.violates(u_d, lo, hi, hard)
             target = u_d
-            if rows and self.p.envelope is not None and self.p.fixedwing.hold_energy:
+            if not rows:
+                self._v_hold = 0.0
+            elif self.p.envelope is not None and self.p.fixedwing.hold_energy:
+                if self._v_hold == 0.0:  # a threat became active: hold the speed it found, at least the path's
+                    self._v_hold = max(obs.airspeed_mps, self._v_ref)
                 d_along = R[0][0] * d_hat[0] + R[1][0] * d_hat[1] + R[2][0] * d_hat[2]  # first column of R
                 target = fixedwing_backup.energy_hold_target(self.p.envelope, u_d, obs.airspeed_mps, obs.theta_rad,
-                                                             d_along, self._v_ref, hi[0])
+                                                             d_along, max(self._v_hold, self._v_ref), hi[0])
             u_s, status = fixedwing_backup.fixedwing_step(self.qp, self.barrier, target, rows, lo, hi, hard, R,
                                                           self.p.fixedwing.thrust_weight)
             return u_s, status, lo, hi
