@@ -50,6 +50,20 @@ def collisions(res: RunResult, n_obstacles: int) -> list[dict]:
     return out
 
 
+def nav_error_summary(res: RunResult) -> dict:
+    """The navigation error the guidance flew with (nav_err_* columns, written when sensors sit between plant and
+    guidance): RMS per axis, the largest norm, and the share of steps with some axis beyond 2 of its told sigmas
+    (about 0.13 for an honest Gaussian sigma on 3 axes). Empty without those columns (the paper's runs)."""
+    if "nav_err_x" not in res.columns or not len(res.log):
+        return {}
+    e = np.c_[[res.column(f"nav_err_{a}") for a in "xyz"]].T
+    s = np.c_[[res.column(f"pos_sigma_{a}") for a in "xyz"]].T
+    beyond = np.any(np.abs(e) > 2.0 * s, axis=1) if np.all(s > 0.0) else None
+    return {"rms_nav_error_m": [float(v) for v in np.sqrt(np.mean(e ** 2, axis=0))],
+            "max_nav_error_m": float(np.max(np.linalg.norm(e, axis=1))),
+            "nav_error_beyond_2sigma_frac": None if beyond is None else float(np.mean(beyond))}
+
+
 def summarize(res: RunResult, scenario, plant_name: str, truth_kind: str, ptdo_tol: float = 1e-2) -> dict:
     """summary.json: the contract keys plus the paper-claim figures the report and the tests use."""
     t = res.column("t") if len(res.log) else np.zeros(0)
@@ -115,6 +129,7 @@ def summarize(res: RunResult, scenario, plant_name: str, truth_kind: str, ptdo_t
         "rms_d_error_after_Tc_mps2": fin(float(np.sqrt(np.mean(dtil[t >= g.ptdo.Tc_s] ** 2))))
         if (t >= g.ptdo.Tc_s).any() else None,
         "sensors_grade": scenario.sensors.grade,
+        **nav_error_summary(res),
         "max_d_norm_mps2": fin(float(np.max(np.linalg.norm(
             np.c_[[res.column(f"d_{a}") for a in "xyz"]].T, axis=1)))) if len(t) else None,
         "inputs_within_bounds": bool(np.all((u_s >= lo - 1e-6) & (u_s <= hi + 1e-6))),

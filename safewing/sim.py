@@ -19,6 +19,11 @@ from safewing.status import RunStatus
 AXES = ("x", "y", "z")
 
 
+#: with sensors between plant and guidance: what the guidance's position got wrong (its reading minus the truth)
+#: and the 1-sigma it was told (Observation.pos_sigma_m), per axis, appended after the plant's extras
+NAV_COLUMNS = ["nav_err_x", "nav_err_y", "nav_err_z", "pos_sigma_x", "pos_sigma_y", "pos_sigma_z"]
+
+
 def column_names(n_obstacles: int, passive: tuple[str, ...]) -> list[str]:
     """The timeseries.csv columns (docs/design.md, section 4)."""
     cols = ["t", "x", "y", "z", "x_d", "y_d", "z_d", "e_x", "e_y", "e_z", "vx", "vy", "vz", "V", "theta", "psi",
@@ -124,6 +129,8 @@ def simulate(plant: Plant, guidance, duration_s: float, c2: float, sensors=None,
     # a plant may give its extras as values in key order, which spares a dict per step
     extras_values = getattr(plant, "extras_values", None)
     cols = column_names(len(guidance.obstacles), passive) + list(extra_names)
+    if sensors is not None:
+        cols += NAV_COLUMNS
     log = RunLog(len(cols))
     status, detail, k = RunStatus.OK, "", 0
     t0 = time.perf_counter()
@@ -139,6 +146,9 @@ def simulate(plant: Plant, guidance, duration_s: float, c2: float, sensors=None,
             elif extra_names:
                 ex = extras()
                 row += [ex[n] for n in extra_names]
+            if sensors is not None:
+                p, q, s = obs.pos_m, truth.pos_m, obs.pos_sigma_m
+                row += [p[0] - q[0], p[1] - q[1], p[2] - q[2], s[0], s[1], s[2]]
             log.append(row)
             if not math.isfinite(u_s[0] + u_s[1] + u_s[2] + u_d[0] + u_d[1] + u_d[2]):  # NaN or inf anywhere
                 status, detail = RunStatus.DIVERGED, f"non-finite input u_d={u_d}, u_s={u_s} at t={obs.t:.3f} s"

@@ -116,3 +116,19 @@ def test_the_estimate_carries_its_position_sigma_and_an_outage_grows_it():
     assert before[0] >= rx.sigma_pos_h_m and before[2] >= rx.sigma_pos_v_m and before[2] > before[0]
     assert late_in_outage[0] > before[0] and late_in_outage[2] > before[2]
     assert after[0] < late_in_outage[0]
+
+
+def test_the_log_shows_the_navigation_error_and_the_sigma_the_guidance_was_told():
+    """nav_err_* is the guidance's position minus the truth, pos_sigma_* what it was told; the summary states the
+    error. Without sensors (the paper's runs) neither the columns nor the keys exist."""
+    from safewing.sensors.gnss import GNSS_GRADES
+
+    res, s = run_scenario(_pm("typical"))
+    e = np.c_[[res.column(f"nav_err_{a}") for a in "xyz"]].T
+    sig = np.c_[[res.column(f"pos_sigma_{a}") for a in "xyz"]].T
+    assert np.all(np.abs(e).max(axis=0) > 0.01)  # a navigation estimate, not the truth
+    assert np.all(sig[:, 2] >= GNSS_GRADES["typical"].sigma_pos_v_m - 1e-9)
+    assert s["rms_nav_error_m"] == pytest.approx(np.sqrt(np.mean(e ** 2, axis=0)).tolist())
+    assert 0.0 <= s["nav_error_beyond_2sigma_frac"] <= 0.5  # the told sigma is not a wild underestimate
+    plain, p = run_scenario(make_scenario(duration_s=3.0, obstacles=[]))
+    assert "nav_err_x" not in plain.columns and "rms_nav_error_m" not in p
