@@ -159,8 +159,7 @@ def envelope_rows(env: envelope.EnvelopeParams, V: float, theta: float, drag_N: 
                   fp_limits: tuple[float, float], k_theta: float) -> list[Row]:
     """Every hard row of the fixedwing QP: bank cone and lift chords, airspeed at the requested lift,
     flight-path angle."""
-    d_along = R[0][0] * d_hat[0] + R[1][0] * d_hat[1] + R[2][0] * d_hat[2]  # first column of R
-    d_normal = R[0][1] * d_hat[0] + R[1][1] * d_hat[1] + R[2][1] * d_hat[2]  # second column
+    d_along, d_normal, _ = mat_T_vec(R, d_hat)  # along the first and second columns of R
     return (envelope.input_rows(env, V) + envelope.airspeed_rows_at_lift(env, V, theta, d_along, drag_N)
             + envelope.flight_path_rows(env, V, theta, d_normal, fp_limits, k_theta))
 

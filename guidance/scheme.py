@@ -188,14 +188,13 @@ class SafeTrackingGuidance:
                                  m, d_ctl, u_d, obs.pos_sigma_m))
         if self._fw:
             self._fw_set = self._fixedwing_set(obs, R, d_ctl)
-            self._v_ref = math.sqrt(pd_dot[0] * pd_dot[0] + pd_dot[1] * pd_dot[1] + pd_dot[2] * pd_dot[2])
         bars, rows = self.barrier.evaluate(ctx, obs_kin, self._radii)
         avoiding = False
         for a, b in rows:
             if a[0] * u_d[0] + a[1] * u_d[1] + a[2] * u_d[2] < b:
                 avoiding = True
                 break
-        u_s, status, lo, hi = self._filter(obs, R, d_ctl, u_d, rows)
+        u_s, status, lo, hi = self._filter(obs, R, d_ctl, u_d, rows, pd_dot)
         self.qp_counts[status] += 1  # a list indexed by the IntEnum: no Enum hashing per step
 
         relax_used = tuple(self.relax)
@@ -242,7 +241,7 @@ class SafeTrackingGuidance:
         u_d = (-m * rt[0], -m * rt[1], -m * rt[2])  # eq. (33), corrected
         return u_d, rho_u, rho_l, tes, axes, clipped
 
-    def _filter(self, obs: Observation, R, d_hat: Vec3, u_d: Vec3, rows: list):
+    def _filter(self, obs: Observation, R, d_hat: Vec3, u_d: Vec3, rows: list, pd_dot: Vec3):
         """The QP (46)-(48): u_s closest to u_d within the input box and the rows; with an envelope the box
         is the airframe's and its airspeed and input rows join (docs/envelope.md)."""
         if self._fw:
@@ -253,11 +252,11 @@ class SafeTrackingGuidance:
             if not rows:
                 self._v_hold = 0.0
             elif self.p.envelope is not None and self.p.fixedwing.hold_energy:
+                v_path = math.sqrt(pd_dot[0] * pd_dot[0] + pd_dot[1] * pd_dot[1] + pd_dot[2] * pd_dot[2])
                 if self._v_hold == 0.0:  # a threat became active: hold the speed it found, at least the path's
-                    self._v_hold = max(obs.airspeed_mps, self._v_ref)
-                d_along = R[0][0] * d_hat[0] + R[1][0] * d_hat[1] + R[2][0] * d_hat[2]  # first column of R
+                    self._v_hold = max(obs.airspeed_mps, v_path)
                 target = fixedwing_backup.energy_hold_target(self.p.envelope, u_d, obs.airspeed_mps, obs.theta_rad,
-                                                             d_along, max(self._v_hold, self._v_ref), hi[0])
+                                                             mat_T_vec(R, d_hat)[0], max(self._v_hold, v_path), hi[0])
             u_s, status = fixedwing_backup.fixedwing_step(self.qp, self.barrier, target, rows, lo, hi, hard, R,
                                                           self.p.fixedwing.thrust_weight)
             return u_s, status, lo, hi
@@ -266,8 +265,7 @@ class SafeTrackingGuidance:
         env = self.p.envelope
         if env is not None:
             V = obs.airspeed_mps
-            d_along = R[0][0] * d_hat[0] + R[1][0] * d_hat[1] + R[2][0] * d_hat[2]  # first column of R
-            env_rows = envelope.airspeed_rows(env, V, obs.theta_rad, obs.drag_N, d_along)
+            env_rows = envelope.airspeed_rows(env, V, obs.theta_rad, obs.drag_N, mat_T_vec(R, d_hat)[0])
             hard = envelope.input_rows(env, V)
             self.envelope_events += envelope.violates(u_d, lo, hi, env_rows + hard)
             rows = rows + env_rows
