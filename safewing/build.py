@@ -12,6 +12,7 @@ from guidance.scheme import FixedWingParams, GuidanceParams, SafeTrackingGuidanc
 from guidance.trajectories import LinearMotion
 from safewing import disturbances
 from safewing.open_loop import OpenLoopGuidance, Programme
+from safewing.output import airspeed_limits
 from safewing.plants.pointmass import PointMassPlant, PolarDragModel, QuadraticDragModel
 from safewing.schema import Scenario, per_axis
 from safewing.sensing import ActuatorLag, SensorModel
@@ -151,16 +152,16 @@ def build_jsbsim_plant(sc: Scenario, V0: float, th0: float, ps0: float):
                       windspeed_20ft_mps=w.turbulence.windspeed_20ft_mps, steady_speed_mps=w.steady.speed_mps,
                       steady_to_heading_rad=to_heading, gust=gust)
     lim = pc.limits
-    cfg = JSBSimPlantConfig(
-        initial_pos_enu_m=tuple(sc.initial.pos_m), airspeed_mps=V0, flight_path_rad=th0, heading_rad=ps0,
-        origin_altitude_agl_m=pc.origin_altitude_agl_m, fdm_rate_hz=pc.fdm_rate_hz,
-        altitude_floor_agl_m=lim.altitude_floor_m, stall_persist_s=lim.stall_hold_s,
-        bank_max_rad=math.radians(lim.bank_max_deg), load_factor_max=lim.load_max_g, wind=wind, seed=sc.seed,
-        sensor_grade=sc.sensors.grade, sensor_overrides=tuple(sc.sensors.figure_overrides().items()),
-        nominal_overrides=tuple(pc.nominal.model_dump(exclude_none=True).items()) if pc.nominal else ())
     from fdm_bridge.trim import TrimError
 
-    try:
+    try:  # the config checks its own values too (ValueError): bad input, like a state with no trim
+        cfg = JSBSimPlantConfig(
+            initial_pos_enu_m=tuple(sc.initial.pos_m), airspeed_mps=V0, flight_path_rad=th0, heading_rad=ps0,
+            origin_altitude_agl_m=pc.origin_altitude_agl_m, fdm_rate_hz=pc.fdm_rate_hz,
+            altitude_floor_agl_m=lim.altitude_floor_m, stall_persist_s=lim.stall_hold_s,
+            bank_max_rad=math.radians(lim.bank_max_deg), load_factor_max=lim.load_max_g, wind=wind, seed=sc.seed,
+            sensor_grade=sc.sensors.grade, sensor_overrides=tuple(sc.sensors.figure_overrides().items()),
+            nominal_overrides=tuple(pc.nominal.model_dump(exclude_none=True).items()) if pc.nominal else ())
         plant = JSBSimPlant(cfg)
     except (TrimError, ValueError) as exc:
         raise PlantStartError(f"the airframe cannot start there: {exc}") from None
@@ -178,8 +179,11 @@ def build_run(sc: Scenario, time_qp: bool = False):
     else:
         drag = build_drag(pc.drag)
         u0 = trim_force(V0, th0, drag(V0, pc.mass_kg * pc.g_mps2 * math.cos(th0)), pc.mass_kg, pc.g_mps2)
+        # a run with an airframe's envelope can stall: at the stall speed its summary reports (output.py)
+        limits = airspeed_limits(sc) if sc.guidance.envelope is not None else None
         plant = PointMassPlant(pc.mass_kg, drag, disturbances.from_config(pc.disturbances),
-                               tuple(sc.initial.pos_m), V0, th0, ps0, u0, pc.substeps, pc.g_mps2)
+                               tuple(sc.initial.pos_m), V0, th0, ps0, u0, pc.substeps, pc.g_mps2,
+                               stall_speed_mps=limits["V_stall_mps"] if limits else None)
     guidance = SafeTrackingGuidance(guidance_params(sc), traj, obstacles, 1.0 / sc.guidance.rate_hz, u0,
                                     time_qp=time_qp)
     if sc.open_loop is not None:

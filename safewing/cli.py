@@ -86,6 +86,7 @@ def output_dir_problem(out: Path) -> str | None:
 
 
 def cmd_run(args) -> int:
+    from safewing.output import collision_note
     from safewing.runner import run_scenario
 
     sc = load_scenario(args.scenario)
@@ -98,9 +99,8 @@ def cmd_run(args) -> int:
         return _bad_input(f"{args.scenario}: initial: {exc}")
     if not args.quiet:
         mm = ", ".join("n/a" if m is None else f"{m:.2f} m" for m in summary["min_margin"])
-        hits = "".join(f" | COLLISION with obstacle {c['obstacle']} at {c['t_s']:.2f} s ({c['min_margin_m']:.2f} m)"
-                       for c in summary["collisions"])
-        print(f"{sc.name}: status {summary['status']}{hits} | min margin {mm or 'no obstacles'} | rms error "
+        print(f"{sc.name}: status {summary['status']}{collision_note(summary)} | min margin {mm or 'no obstacles'}"
+              " | rms error "
               f"{summary['rms_error_m'] if summary['rms_error_m'] is None else round(summary['rms_error_m'], 3)} m"
               f" | {summary['sim_time_s']:.1f} s simulated in {summary['wall_time_s']:.2f} s | -> {args.out}")
     if res.status.value == "internal_error":

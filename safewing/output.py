@@ -196,6 +196,13 @@ def airspeed_limits(scenario) -> dict | None:
             "V_max_mps": env.V_max_mps if env else None}
 
 
+def collision_note(summary: dict) -> str:
+    """' | COLLISION with obstacle J at T s (M m)' per collision of a run's summary, '' for a clear run: what the
+    one-line reports of `run` and `replay` put next to the status."""
+    return "".join(f" | COLLISION with obstacle {c['obstacle']} at {c['t_s']:.2f} s ({c['min_margin_m']:.2f} m)"
+                   for c in summary["collisions"])
+
+
 def remove_run_files(out_dir: Path) -> list[Path]:
     """Delete the files a run writes (safewing.report.files) from out_dir, and nothing else.
 

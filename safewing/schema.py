@@ -480,6 +480,20 @@ class Scenario(Strict):
         return self
 
     @model_validator(mode="after")
+    def _starts_above_the_floor(self) -> Scenario:
+        """JSBSim faults `ground` below the floor: a start there is bad input, said at load (and by validate)."""
+        pc = self.plant
+        if pc.kind == "jsbsim":
+            h = pc.origin_altitude_agl_m + self.initial.pos_m[2]
+            if not h > pc.limits.altitude_floor_m:
+                raise ValueError(
+                    f"initial.pos_m: the start is {h:g} m above the ground (plant.origin_altitude_agl_m "
+                    f"{pc.origin_altitude_agl_m:g} + z {self.initial.pos_m[2]:g}), not above "
+                    f"plant.limits.altitude_floor_m = {pc.limits.altitude_floor_m:g} m; allowed: a start above "
+                    f"the floor")
+        return self
+
+    @model_validator(mode="after")
     def _sensors_fit_the_run(self) -> Scenario:
         if self.sensors.navigates:
             from safewing.sensors.factory import check_sensor_figures, gnss_config

@@ -428,3 +428,24 @@ def test_shipped_campaigns_check(capsys):
     assert len(shipped) >= 3
     for p in shipped:
         assert main(["campaign", str(p), "--out", "unused", "--check"]) == 0, capsys.readouterr().err
+
+
+def test_collisions_are_failures_in_the_worst_runs_the_replay_and_a_resumed_progress(tmp_path, capsys):
+    """The PPC alone (no safety filter) flies through Case 3's obstacle: status ok, safety collision. That run
+    is a failure wherever a campaign reports it: worst_runs.csv, the replay's line, the progress of a resume."""
+    camp = write_campaign(tmp_path, grid={"guidance.controller": ["ppc", "proposed"]},
+                          overrides={"duration_s": 25})
+    out = tmp_path / "o"
+    assert main(["campaign", str(camp), "--out", str(out), "--serial"]) == 0
+    worst = pd.read_csv(out / "worst_runs.csv").set_index("run_index")
+    assert worst.loc[0, "status"] == "ok" and worst.loc[0, "safety"] == "collision" and not worst.loc[0, "success"]
+    assert worst.loc[1, "safety"] == "clear" and worst.loc[1, "success"]
+    capsys.readouterr()
+    assert main(["replay", str(out), "0", "--out", str(tmp_path / "r0"), "--no-figures"]) == 0
+    line = capsys.readouterr().out
+    assert "status ok | COLLISION with obstacle" in line
+    # drop the clear run and resume: the progress counts the stored collision among the runs not successful
+    store = out / "runs.jsonl"
+    store.write_text("".join(x + "\n" for x in store.read_text().splitlines() if json.loads(x)["run_index"] == 0))
+    assert main(["campaign", str(camp), "--out", str(out), "--serial", "--resume"]) == 0
+    assert "campaign: 2/2 runs (100 %), 1 not successful" in capsys.readouterr().out

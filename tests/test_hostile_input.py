@@ -391,3 +391,17 @@ def test_alias_bomb_is_refused_while_loading(tmp_path, where):
     assert proc.returncode == 2, proc.stderr[-2000:]
     line = _one_line(proc.stderr)
     assert str(camp) in line and f"more than {MAX_ALIAS_NODES} nodes" in line
+
+
+def test_a_jsbsim_start_below_the_altitude_floor_is_refused_at_load(tmp_path, capsys):
+    """The FDM would end `ground` at once: the start height is bad input, said by validate and run alike."""
+    d = yaml.safe_load(_jsbsim_text(50))
+    d["initial"]["pos_m"][2] = 4.0  # origin 0 m above the ground, floor 5 m
+    path = _write(tmp_path, yaml.safe_dump(d, sort_keys=False))
+    line = _validate_fails(tmp_path, capsys, path, "initial.pos_m:", "4 m above the ground", "altitude_floor_m = 5")
+    assert "allowed:" in line
+    out = tmp_path / "out"
+    assert main(["run", str(path), "--out", str(out)]) == 2
+    assert "initial.pos_m:" in _one_line(capsys.readouterr().err) and not out.exists()
+    d["initial"]["pos_m"][2] = 6.0
+    assert load_scenario(_write(tmp_path, yaml.safe_dump(d, sort_keys=False), "ok.yaml")).initial.pos_m[2] == 6.0

@@ -193,7 +193,7 @@ def _coordinate(args, spec: CampaignSpec, campaign: Campaign, lock: DirectoryLoc
     if executor is not None:
         _say(f"executing on {executor.name}; per-run time limit {time_limit:g} s")
         try:
-            _execute(executor, campaign, store, todo, len(done), time_limit, interrupts)
+            _execute(executor, campaign, store, todo, done, time_limit, interrupts)
         except CoordinatorError as exc:
             store.close()
             print(f"safewing: internal error in the campaign coordinator: {exc}; the finished runs are "
@@ -212,13 +212,17 @@ def _coordinate(args, spec: CampaignSpec, campaign: Campaign, lock: DirectoryLoc
     return 0
 
 
-def _execute(executor, campaign: Campaign, store: RunStore, todo: list[int], already: int,
+def _execute(executor, campaign: Campaign, store: RunStore, todo: list[int], done: set[int],
              time_limit: float, interrupts: Interrupts) -> None:
     """Stream `todo` through the executor, storing each row as it arrives, until done or a stop is asked for
-    (then interrupts.requested is true). The executor is closed in any case, with signals held off."""
+    (then interrupts.requested is true). The executor is closed in any case, with signals held off. `done`: the
+    runs already stored (--resume), counted in the progress with their failures."""
     from safewing.campaign.progress import Progress
+    from safewing.campaign.store import is_success
 
-    progress = Progress(total=campaign.n_runs, already=already)
+    stored = {int(r["run_index"]): r for r in store.rows() if int(r["run_index"]) in done} if done else {}
+    progress = Progress(total=campaign.n_runs, already=len(done),
+                        already_failed=sum(not is_success(r) for r in stored.values()))
     tasks = (campaign.run(i).task(campaign.source, time_limit) for i in todo)
     try:
         with interrupts.interruptible():
@@ -236,6 +240,7 @@ def _execute(executor, campaign: Campaign, store: RunStore, todo: list[int], alr
 
 def cmd_replay(args) -> int:
     """Fly one stored run again, exactly, with every output file."""
+    from safewing.output import collision_note
     from safewing.runner import run_scenario
     from safewing.scenario import ScenarioError, validate_scenario
 
@@ -254,7 +259,7 @@ def cmd_replay(args) -> int:
     stored = next((r for r in RunStore(d).rows() if r.get("run_index") == args.run_index), None)
     mm = ", ".join("n/a" if m is None else f"{m:.3f} m" for m in summary["min_margin"]) or "no obstacles"
     _say(f"run {args.run_index} ({', '.join(f'{k}={v!r}' for k, v in rs.params.items()) or 'base'}; seed "
-         f"{rs.seed}): status {summary['status']} | min margin {mm} -> {out}")
+         f"{rs.seed}): status {summary['status']}{collision_note(summary)} | min margin {mm} -> {out}")
     if stored is not None and stored.get("status") == summary["status"] and stored.get("min_margin_m") is not None:
         same = abs(stored["min_margin_m"] - min(m for m in summary["min_margin"] if m is not None)) < 1e-9
         _say("matches the campaign's row" if same else "note: differs from the campaign's row "

@@ -21,8 +21,9 @@ class Progress:
     """Counts finished runs; `update(row)` after each one, `close()` at the end."""
 
     def __init__(self, total: int, already: int = 0, stream: TextIO | None = None, interval_s: float = 10.0,
-                 bar: bool | None = None):
-        self.total, self.done, self.failed, self.new = total, already, 0, 0
+                 bar: bool | None = None, already_failed: int = 0):
+        # already / already_failed: runs stored before (--resume) and how many of them were not successful
+        self.total, self.done, self.failed, self.new = total, already, already_failed, 0
         self.stream = stream or sys.stdout
         self.interval_s = interval_s
         self.t0 = self._last = time.monotonic()
@@ -36,7 +37,7 @@ class Progress:
             if tqdm is not None:
                 self._bar = tqdm(total=total, initial=already, unit="run", file=self.stream, dynamic_ncols=True,
                                  smoothing=0.1)
-                self._bar.set_postfix(failed=0)
+                self._bar.set_postfix(failed=already_failed)
 
     def update(self, row: dict) -> None:
         self.done += 1

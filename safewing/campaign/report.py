@@ -167,7 +167,7 @@ def write_report(df: pd.DataFrame, out: Path, spec, campaign) -> str:
     lines += ["## RMS error per controller", "", "Over the complete runs (status `ok`); a run that ended early "
               "has an RMS over a cut window and is only counted (`ended_early`).", "", _md_table(rms), ""]
     worst = worst_runs(df, spec.worst)
-    cols = ["run_index"] + factors + ["status", "min_margin_m", "rms_error_m", "seed"]
+    cols = ["run_index"] + factors + ["status", "safety", "success", "min_margin_m", "rms_error_m", "seed"]
     wt = worst[[c for c in cols if c in worst.columns]].copy()
     wt["replay"] = [f"safewing replay {shlex.quote(str(out))} {int(i)}" for i in worst["run_index"]]
     wt.to_csv(out / "worst_runs.csv", index=False, float_format="%.6g")

@@ -47,14 +47,22 @@ class PolarDragModel:
         return qS * (self.CD0 + self.K * CL * CL)
 
 
+#: How long the airspeed may stay below the stall speed before the run ends `stall` (JSBSim's default hold)
+STALL_PERSIST_S = 0.5
+
+
 class PointMassPlant:
-    """Integrates (1)-(2) with classical RK4, `substeps` steps per guidance step, the input held."""
+    """Integrates (1)-(2) with classical RK4, `substeps` steps per guidance step, the input held.
+
+    The paper's model has no stall: with `stall_speed_mps` (a run that flies an airframe's envelope) the run
+    ends `stall` once the airspeed has stayed below it for longer than STALL_PERSIST_S, as JSBSim's does."""
 
     name = "pointmass"
     truth_kind = "exact"  # d is the model's own lumped disturbance (3)
 
     def __init__(self, mass_kg: float, drag, disturbances: DisturbanceField, pos_m: Vec3, airspeed_mps: float,
-                 theta_rad: float, psi_rad: float, u_init: Vec3, substeps: int = 1, g_mps2: float = G_MPS2) -> None:
+                 theta_rad: float, psi_rad: float, u_init: Vec3, substeps: int = 1, g_mps2: float = G_MPS2,
+                 stall_speed_mps: float | None = None) -> None:
         self.m = mass_kg
         self.drag = drag
         self.dist = disturbances
@@ -67,6 +75,8 @@ class PointMassPlant:
         self._d_at: tuple[float, Vec3] = (math.nan, (0.0, 0.0, 0.0))
         self.envelope_events = 0  # the point mass has no limits of its own
         self.fault_detail = ""
+        self.stall_speed_mps = stall_speed_mps
+        self._below_stall_since: float | None = None
 
     def observe(self) -> Observation:
         """Position, inertial velocity, model acceleration under the held input, and the true drag."""
@@ -125,14 +135,36 @@ class PointMassPlant:
                  ps + h6 * (s1[2] + 2.0 * (s2[2] + s3[2]) + s4[2])]
             t += h
             if not math.isfinite(x[0] + x[1] + x[2] + x[3] + x[4] + x[5]):  # NaN or inf anywhere
-                self.x, self.t = x, t
-                return RunStatus.DIVERGED
-            if x[3] <= 0.1 or abs(x[4]) >= 0.5 * math.pi - 1e-3:
-                # (2) is singular at V = 0 and theta = +-90 deg: the model cannot go on
-                self.x, self.t = x, t
-                return RunStatus.DIVERGED
+                return self._fault(x, t, "non-finite point-mass state (x, y, z, V, theta, psi) = "
+                                   f"({', '.join(f'{v:.3g}' for v in x)})")
+            if x[3] <= 0.1:  # (2) divides by V: the model cannot go on
+                return self._fault(x, t, f"airspeed {x[3]:.3g} m/s <= 0.1 m/s, where eq. (2) is singular")
+            if abs(x[4]) >= 0.5 * math.pi - 1e-3:  # (2) divides by cos(theta)
+                return self._fault(x, t, f"flight-path angle {math.degrees(x[4]):.2f} deg at +-90 deg, where "
+                                   "eq. (2) is singular")
         # the guidance samples at k dt: keep t free of accumulated rounding
         self.x, self.t = x, round(self.t + dt_s, 9)
+        if self.stall_speed_mps is not None:
+            return self._stall_check()
+        return None
+
+    def _fault(self, x: list, t: float, what: str) -> RunStatus:
+        self.x, self.t = x, t
+        self.fault_detail = f"{what} at t={t:.3f} s"
+        return RunStatus.DIVERGED
+
+    def _stall_check(self) -> RunStatus | None:
+        """At the guidance steps: the airspeed below the stall speed for longer than STALL_PERSIST_S ends the run."""
+        V = self.x[3]
+        if V >= self.stall_speed_mps:
+            self._below_stall_since = None
+            return None
+        if self._below_stall_since is None:
+            self._below_stall_since = self.t
+        elif self.t - self._below_stall_since > STALL_PERSIST_S:
+            self.fault_detail = (f"airspeed {V:.2f} m/s below the stall speed {self.stall_speed_mps:.2f} m/s for "
+                                 f"> {STALL_PERSIST_S} s at t={self.t:.3f} s")
+            return RunStatus.STALL
         return None
 
 
