@@ -25,11 +25,14 @@ def transformed_error(e: float, E_u: float, E_l: float) -> TransformedError:
     """Eq. (17): eps = ln((e - E_l) / (E_u - e)), defined for E_l < e < E_u.
 
     omega = 1/a + 1/b > 0, omega_u = -1/b < 0, omega_l = -1/a < 0 with a = e - E_l, b = E_u - e.
+    FloatingPointError (an ArithmeticError: the simulation's `diverged`) otherwise: the guidance clips e into
+    the band first (`clip_into_bounds`), so e outside it means the band itself has collapsed or gone non-finite,
+    relaxation signals grown past what a float separates.
     """
     a = e - E_l
     b = E_u - e
     if not (a > 0.0 and b > 0.0):
-        raise ValueError(f"eq. (17) needs E_l < e < E_u, got E_l={E_l}, e={e}, E_u={E_u}")
+        raise FloatingPointError(f"eq. (17) needs E_l < e < E_u, got E_l={E_l}, e={e}, E_u={E_u}")
     return _new(TransformedError, (math.log(a / b), 1.0 / a + 1.0 / b, -1.0 / b, -1.0 / a, a, b))
 
 

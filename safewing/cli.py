@@ -61,8 +61,14 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
+def error_line(msg: str) -> str:
+    """'safewing: error: MSG' as one printable line: a newline, an escape sequence or any other control
+    character that a file's keys or names carried into the message is shown escaped (\\n, \\x1b)."""
+    return "safewing: error: " + "".join(c if c.isprintable() else repr(c)[1:-1] for c in msg)
+
+
 def _bad_input(msg: str) -> int:
-    print(f"safewing: error: {msg}", file=sys.stderr)
+    print(error_line(msg), file=sys.stderr)
     return 2
 
 
@@ -74,6 +80,12 @@ def output_dir_problem(out: Path) -> str | None:
             return f"{out}: --out: exists and is not a directory; give a directory (created if missing)"
         if not os.access(out, os.W_OK | os.X_OK):
             return f"{out}: --out: the directory is not writable"
+        from safewing.report.files import COMPARE_FIGURE_FILES, COMPARE_TABLE, RUN_DATA_FILES, RUN_FIGURE_FILES
+
+        for name in (*RUN_DATA_FILES, *RUN_FIGURE_FILES, COMPARE_TABLE, *COMPARE_FIGURE_FILES):
+            if (out / name).is_dir():  # an earlier run's file is replaced, a directory in its place cannot be
+                return (f"{out}: --out: holds a directory named {name}, where the output file {name} goes; "
+                        "move it, or give another directory")
         return None
     parent = out.parent
     while not parent.exists() and parent != parent.parent:
@@ -130,7 +142,7 @@ def cmd_validate(args) -> int:
         try:
             print(_validate_one(path))
         except ScenarioError as exc:  # CampaignError is one
-            print(f"safewing: error: {exc}", file=sys.stderr)
+            print(error_line(str(exc)), file=sys.stderr)
             bad += 1
     return 2 if bad else 0
 

@@ -37,7 +37,15 @@ def _within_magnitude(v: float) -> float:
 
 
 Real = Annotated[float, BeforeValidator(_not_bool), Field(allow_inf_nan=False), AfterValidator(_within_magnitude)]
-Int = Annotated[int, BeforeValidator(_not_bool)]
+def _not_text(v: Any) -> Any:
+    if isinstance(v, str):  # "7": a quoted number is text (a float written 1e3 is handled by Real, not here)
+        raise ValueError("expected a whole number, not text")
+    return v
+
+
+# a whole number: an int, or a float with no fraction (3.0, what a scaled campaign level gives); never text or
+# true/false
+Int = Annotated[int, BeforeValidator(_not_bool), BeforeValidator(_not_text)]
 PositiveReal = Annotated[Real, Field(gt=0)]
 
 

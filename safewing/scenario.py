@@ -81,6 +81,11 @@ def deep_merge(base: dict, override: dict) -> dict:
     return out
 
 
+#: the longest `extends` chain (the shipped scenarios use two links); beyond it a chain is a mistake or a loop
+#: through ever-new names
+MAX_EXTENDS_CHAIN = 20
+
+
 def _resolve_extends(path: str, data: dict, seen: tuple[str, ...]) -> dict:
     """`extends: other.yaml` (relative to this file): the other scenario with this file's keys on top."""
     parent = data.pop("extends", None)
@@ -88,22 +93,41 @@ def _resolve_extends(path: str, data: dict, seen: tuple[str, ...]) -> dict:
         return data
     if not isinstance(parent, str) or not parent:
         raise ScenarioError(f"{path}: extends: expected a file name, got {parent!r}")
+    if "\0" in parent:
+        raise ScenarioError(f"{path}: extends: {parent!r} holds a NUL byte, which no file name can")
     ppath = Path(path).parent / parent
     if str(ppath.resolve()) in seen:
         raise ScenarioError(f"{path}: extends: circular reference through {ppath}")
+    if len(seen) > MAX_EXTENDS_CHAIN:
+        raise ScenarioError(f"{path}: extends: a chain of more than {MAX_EXTENDS_CHAIN} files (from {seen[0]}); "
+                            f"allowed: at most {MAX_EXTENDS_CHAIN} links")
     try:
         pdata = yaml_input.read_mapping(ppath)
     except yaml_input.FileMissing:
         raise ScenarioError(f"{path}: extends: file not found: {ppath}") from None
     except yaml_input.InputError as exc:
         raise ScenarioError(f"{path}: extends: {ppath}: {exc}") from None
+    if looks_like_campaign(pdata):
+        raise ScenarioError(f"{path}: extends: {ppath} is a campaign file, not a scenario; allowed: a scenario "
+                            "file (a campaign names its scenario in `base:`)")
     pdata = _resolve_extends(str(ppath), pdata, seen + (str(ppath.resolve()),))
     return deep_merge(pdata, data)
 
 
 def check_run_length(sc: Scenario, path: str) -> None:
-    """duration x guidance rate (the number of guidance steps, and rows of the log) within MAX_STEPS."""
+    """duration x guidance rate (the number of guidance steps, and rows of the log) at least one and within
+    MAX_STEPS; on the point mass, the integration steps (guidance steps x plant.substeps) within MAX_STEPS too."""
     steps = sc.duration_s * sc.guidance.rate_hz
+    if steps < 1.0:
+        raise ScenarioError(
+            f"{path}: duration_s: {sc.duration_s:g} s is shorter than one guidance step (1 / guidance.rate_hz = "
+            f"{1.0 / sc.guidance.rate_hz:g} s): nothing would be flown; allowed: >= {1.0 / sc.guidance.rate_hz:g} s")
+    substeps = getattr(sc.plant, "substeps", 1)
+    if steps * substeps > MAX_STEPS >= steps:
+        raise ScenarioError(
+            f"{path}: plant.substeps: {substeps} integration steps per guidance step over {steps:.3g} guidance "
+            f"steps is {steps * substeps:.3g} steps, over the limit of {MAX_STEPS:,} (at most "
+            f"{max(1, int(MAX_STEPS // steps))} substeps for this duration and rate)")
     if steps > MAX_STEPS:
         raise ScenarioError(
             f"{path}: duration_s: {sc.duration_s:g} s at guidance.rate_hz {sc.guidance.rate_hz:g} Hz is "
@@ -134,6 +158,28 @@ def _far(p: tuple[float, float, float]) -> float | None:
     return d if not d <= MAX_DISTANCE_M else None  # NaN counts as far
 
 
+#: the point mass's eq. (2) divides by V and ends a run at V <= 0.1 m/s (safewing/plants/pointmass.py): a start at
+#: or below this airspeed cannot fly a single step
+MIN_START_AIRSPEED_MPS = 0.1
+
+
+def check_start_speed(sc: Scenario, traj, path: str) -> None:
+    """The start airspeed, explicit or the desired path's speed at t = 0 (initial.velocity: match_desired), above
+    MIN_START_AIRSPEED_MPS."""
+    from safewing.build import initial_flight_state
+
+    V0 = initial_flight_state(sc, traj)[0]
+    if V0 > MIN_START_AIRSPEED_MPS:
+        return
+    if sc.initial.velocity == "match_desired":
+        raise ScenarioError(
+            f"{path}: trajectory: the desired speed at t = 0 is {V0:.3g} m/s, and the aircraft starts at it "
+            f"(initial.velocity: match_desired); allowed: a path that moves at t = 0 "
+            f"(> {MIN_START_AIRSPEED_MPS:g} m/s), or an explicit initial airspeed_mps, flight_path_deg and heading_deg")
+    raise ScenarioError(f"{path}: initial.airspeed_mps: {V0:.3g} m/s; allowed: > {MIN_START_AIRSPEED_MPS:g} m/s "
+                        "(eq. (2) divides by V)")
+
+
 def check_geometry(sc: Scenario, path: str) -> None:
     """Conditions that need the built trajectory and obstacles: the start, the desired path and every obstacle
     centre stay within MAX_DISTANCE_M of the origin for the whole run (the QP fails far out), and the start
@@ -141,6 +187,7 @@ def check_geometry(sc: Scenario, path: str) -> None:
     from safewing.build import build_obstacles, build_trajectory
 
     traj = build_trajectory(sc.trajectory)
+    check_start_speed(sc, traj, path)
     reach = f"positions must stay within {MAX_DISTANCE_M:g} m (1000 km) of the origin during the run"
     d = _far(tuple(sc.initial.pos_m))
     if d is not None:

@@ -8,7 +8,7 @@ from __future__ import annotations
 import math
 from typing import Annotated, Literal, Union
 
-from pydantic import Field, model_validator
+from pydantic import Field, StrictBool, model_validator
 
 from fdm_bridge.seeds import SCENARIO_SEED_MAX
 from guidance.trajectories import FigureEight, Helix, Line
@@ -197,7 +197,7 @@ class Waypoint(Strict):
 
     t_s: Real = 0.0
     xyz_m: Vec3In | None = None
-    on_path: bool = False
+    on_path: StrictBool = False
 
     @model_validator(mode="after")
     def _one_of(self) -> Waypoint:
@@ -370,7 +370,7 @@ class FixedWingCfg(Strict):
     k_theta_per_s: PositiveFloat = 0.5  # flight-path-angle barrier rate
     flight_path_fraction: Annotated[Real, Field(gt=0, le=1)] = 0.8  # of the sustainable climb/dive angles
     thrust_weight: PositiveFloat = 10.0  # QP cost of a thrust change relative to a lift change (avoid by lift)
-    hold_energy: bool = True  # in an active threat, thrust at least holds the path's speed (docs/fixedwing.md F9)
+    hold_energy: StrictBool = True  # in an active threat, thrust at least holds the path's speed (docs/fixedwing.md F9)
 
 
 class GuidanceCfg(Strict):
@@ -491,6 +491,20 @@ class Scenario(Strict):
                     f"{pc.origin_altitude_agl_m:g} + z {self.initial.pos_m[2]:g}), not above "
                     f"plant.limits.altitude_floor_m = {pc.limits.altitude_floor_m:g} m; allowed: a start above "
                     f"the floor")
+        return self
+
+    @model_validator(mode="after")
+    def _events_within_the_run(self) -> Scenario:
+        """A GNSS outage or a gust that lies wholly outside [0, duration_s) would silently never happen."""
+        T = self.duration_s
+        for i, (t0, t1) in enumerate(self.sensors.gnss_outages_s):
+            if t0 < t1 and not (t0 < T and t1 > 0.0):
+                raise ValueError(f"sensors.gnss_outages_s[{i}]: [{t0:g}, {t1:g}] s lies outside the run "
+                                 f"[0, {T:g}) s (duration_s); allowed: a window that overlaps the run")
+        gust = getattr(getattr(self.plant, "wind", None), "gust", None)
+        if gust is not None and gust.start_s >= T:
+            raise ValueError(f"plant.wind.gust.start_s: {gust.start_s:g} s is not before the end of the run "
+                             f"(duration_s {T:g} s); allowed: 0 <= start_s < {T:g}")
         return self
 
     @model_validator(mode="after")

@@ -9,11 +9,36 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import Field
+from pydantic import AfterValidator, Field
 
-from fdm_bridge.sensor_grades import GRADE_BY_NAME
+from fdm_bridge.sensor_grades import (
+    ACCEL_RANGE_MPS2,
+    GRADE_BY_NAME,
+    GYRO_RANGE_RADPS,
+    PITOT_RANGE_PA,
+    RPM_RANGE_RPM,
+    STATIC_RANGE_PA,
+)
 from fdm_bridge.sensor_overrides import apply_overrides
 from safewing.quantities import NonNegative, PositiveFloat, Real, Strict, Vec3In
+
+
+def _in_range(limit: float):
+    """A figure of a sensor whose converter reads within +-limit: a noise, bias or drift (per s) beyond it is no
+    reading at all (the output would sit at the range's end)."""
+    return Annotated[Real, Field(ge=-limit, le=limit)]
+
+
+def _within_each(limit: float):
+    def check(v):
+        if max(abs(x) for x in v) > limit:
+            raise ValueError(f"every component must lie within +-{limit:.6g}, the sensor's range")
+        return v
+    return Annotated[Vec3In, AfterValidator(check)]
+
+
+def _noise(limit: float):
+    return Annotated[NonNegative, Field(le=limit)]
 
 
 class GnssCfg(Strict):
@@ -31,22 +56,23 @@ class GnssCfg(Strict):
 
 
 class ImuFiguresCfg(Strict):
-    """Accelerometer and gyro figures overriding the grade's (fdm_bridge/sensor_grades.py, docs/sensors.md):
+    """Accelerometer and gyro figures overriding the grade's (fdm_bridge/sensor_grades.py, docs/sensors.md),
+    each within the sensor's range (+-16 g, +-2000 deg/s; air data and rpm likewise):
     noise = sigma of one raw sample at 200 Hz (a datasheet density ND gives ND x sqrt(100 Hz)); bias per body
     axis x forward, y right, z down; drift = a ramp of the bias from the start, per s; lsb = quantization
     step (0 = none); filter_hz = the driver's one-pole low-pass (0 = none); delay_s = a whole number of 5 ms
     steps."""
 
-    accel_noise_sd_mps2: NonNegative | None = None
-    accel_bias_frd_mps2: Vec3In | None = None
-    accel_drift_mps2_per_s: Real | None = None
-    accel_lsb_mps2: NonNegative | None = None
+    accel_noise_sd_mps2: _noise(ACCEL_RANGE_MPS2) | None = None
+    accel_bias_frd_mps2: _within_each(ACCEL_RANGE_MPS2) | None = None
+    accel_drift_mps2_per_s: _in_range(ACCEL_RANGE_MPS2) | None = None
+    accel_lsb_mps2: _noise(ACCEL_RANGE_MPS2) | None = None
     accel_filter_hz: NonNegative | None = None
     accel_delay_s: NonNegative | None = None
-    gyro_noise_sd_radps: NonNegative | None = None
-    gyro_bias_frd_radps: Vec3In | None = None
-    gyro_drift_radps_per_s: Real | None = None
-    gyro_lsb_radps: NonNegative | None = None
+    gyro_noise_sd_radps: _noise(GYRO_RANGE_RADPS) | None = None
+    gyro_bias_frd_radps: _within_each(GYRO_RANGE_RADPS) | None = None
+    gyro_drift_radps_per_s: _in_range(GYRO_RANGE_RADPS) | None = None
+    gyro_lsb_radps: _noise(GYRO_RANGE_RADPS) | None = None
     gyro_filter_hz: NonNegative | None = None
     gyro_delay_s: NonNegative | None = None
 
@@ -56,15 +82,15 @@ class AirDataFiguresCfg(Strict):
     together at rate_hz (200 Hz / n); delays are whole samples at that rate; a pitot noise is the half-width
     of its uniform noise for the typical and poor grades (the ArduPilot SITL model), a sigma otherwise."""
 
-    pitot_noise_sd_Pa: NonNegative | None = None
-    pitot_bias_Pa: Real | None = None
-    pitot_drift_Pa_per_s: Real | None = None
-    pitot_lsb_Pa: NonNegative | None = None
+    pitot_noise_sd_Pa: _noise(PITOT_RANGE_PA) | None = None
+    pitot_bias_Pa: _in_range(PITOT_RANGE_PA) | None = None
+    pitot_drift_Pa_per_s: _in_range(PITOT_RANGE_PA) | None = None
+    pitot_lsb_Pa: _noise(PITOT_RANGE_PA) | None = None
     pitot_delay_s: NonNegative | None = None
-    static_noise_sd_Pa: NonNegative | None = None
-    static_bias_Pa: Real | None = None
-    static_drift_Pa_per_s: Real | None = None
-    static_lsb_Pa: NonNegative | None = None
+    static_noise_sd_Pa: _noise(STATIC_RANGE_PA) | None = None
+    static_bias_Pa: _in_range(STATIC_RANGE_PA) | None = None
+    static_drift_Pa_per_s: _in_range(STATIC_RANGE_PA) | None = None
+    static_lsb_Pa: _noise(STATIC_RANGE_PA) | None = None
     static_delay_s: NonNegative | None = None
     rate_hz: PositiveFloat | None = None
 
@@ -72,10 +98,10 @@ class AirDataFiguresCfg(Strict):
 class RpmFiguresCfg(Strict):
     """Propeller-speed (ESC telemetry) figures overriding the grade's, rpm; rate_hz = 200 Hz / n."""
 
-    noise_sd_rpm: NonNegative | None = None
-    bias_rpm: Real | None = None
-    drift_rpm_per_s: Real | None = None
-    lsb_rpm: NonNegative | None = None
+    noise_sd_rpm: _noise(RPM_RANGE_RPM) | None = None
+    bias_rpm: _in_range(RPM_RANGE_RPM) | None = None
+    drift_rpm_per_s: _in_range(RPM_RANGE_RPM) | None = None
+    lsb_rpm: _noise(RPM_RANGE_RPM) | None = None
     delay_s: NonNegative | None = None
     rate_hz: PositiveFloat | None = None
 

@@ -43,7 +43,8 @@ def _size(n: int) -> str:
 
 
 def read_text(path: str | Path) -> str:
-    """The file's text: a regular file (or a pipe) of at most MAX_FILE_BYTES, in UTF-8."""
+    """The file's text: a regular file of at most MAX_FILE_BYTES, in UTF-8. Not a named pipe: a file is read more
+    than once (`validate` looks for a campaign first, `extends` resolves), and a pipe nobody writes to blocks."""
     p = Path(path)
     try:
         st = p.stat()
@@ -51,16 +52,20 @@ def read_text(path: str | Path) -> str:
         raise FileMissing("file not found") from None
     except OSError as exc:
         raise InputError(f"cannot read: {exc.strerror or exc}") from None
+    except ValueError:  # a NUL byte in the name
+        raise InputError("the file name holds a NUL byte, which no file name can") from None
     if stat.S_ISDIR(st.st_mode):
         raise InputError("is a directory, not a YAML file")
-    if not (stat.S_ISREG(st.st_mode) or stat.S_ISFIFO(st.st_mode)):  # /dev/zero, /dev/urandom, a socket...
+    if stat.S_ISFIFO(st.st_mode):
+        raise InputError("is a named pipe, not a file; save what it carries to a YAML file and give that")
+    if not stat.S_ISREG(st.st_mode):  # /dev/zero, /dev/urandom, a socket...
         raise InputError("is not a regular file (a device or socket); give a YAML file")
     too_big = f"the file is larger than {_size(MAX_FILE_BYTES)}, the limit for scenario and campaign files"
     if st.st_size > MAX_FILE_BYTES:
         raise InputError(too_big.replace("larger than", f"{_size(st.st_size)}, larger than"))
     try:
         with open(p, "rb") as fh:
-            raw = fh.read(MAX_FILE_BYTES + 1)  # a pipe can be longer than stat says
+            raw = fh.read(MAX_FILE_BYTES + 1)  # the file may have grown since stat
     except OSError as exc:
         raise InputError(f"cannot read: {exc.strerror or exc}") from None
     if len(raw) > MAX_FILE_BYTES:

@@ -405,3 +405,100 @@ def test_a_jsbsim_start_below_the_altitude_floor_is_refused_at_load(tmp_path, ca
     assert "initial.pos_m:" in _one_line(capsys.readouterr().err) and not out.exists()
     d["initial"]["pos_m"][2] = 6.0
     assert load_scenario(_write(tmp_path, yaml.safe_dump(d, sort_keys=False), "ok.yaml")).initial.pos_m[2] == 6.0
+
+
+# --- found by an audit: each was a traceback, a hang or a silently empty run ------------------------------
+
+def test_nul_in_an_extends_name_is_one_line(tmp_path, capsys):
+    _validate_fails(tmp_path, capsys, _write(tmp_path, 'extends: "a\\0b.yaml"\n'), "extends:", "NUL byte")
+
+
+def test_a_named_pipe_is_refused_not_waited_on(tmp_path, capsys):
+    """A FIFO nobody writes to blocked for ever; files are read more than once, so a pipe cannot serve."""
+    fifo = tmp_path / "pipe.yaml"
+    os.mkfifo(fifo)
+    _validate_fails(tmp_path, capsys, fifo, "named pipe")
+    line = _validate_fails(tmp_path, capsys, _write(tmp_path, f"extends: {fifo}\n"), "extends:", "named pipe")
+    assert line.index("s.yaml") < line.index("pipe.yaml")
+
+
+def test_control_characters_in_keys_stay_on_one_printable_line(tmp_path, capsys):
+    text = _good_text() + '"foo\\nbar\\e[31m": 1\n'
+    line = _validate_fails(tmp_path, capsys, _write(tmp_path, text), "unknown key")
+    assert "foo\\nbar\\x1b[31m" in line and "\x1b" not in line
+
+
+@pytest.mark.parametrize("duration", [0.001, 1e-300])
+def test_a_run_shorter_than_one_guidance_step_is_refused(tmp_path, capsys, duration):
+    _validate_fails(tmp_path, capsys, _write(tmp_path, _good_text(duration_s=duration)), "duration_s:",
+                    "shorter than one guidance step", "allowed: >= 0.01 s")
+
+
+def test_a_start_at_no_airspeed_is_refused_naming_the_key(tmp_path, capsys):
+    explicit = {"pos_m": [0.0, 0.0, 10.0], "airspeed_mps": 1e-9, "flight_path_deg": 0.0, "heading_deg": 0.0}
+    _validate_fails(tmp_path, capsys, _write(tmp_path, _good_text(initial=explicit)), "initial.airspeed_mps:",
+                    "> 0.1 m/s")
+    still = {"kind": "helix", "radius_m": 100.0, "omega_radps": 0.0, "climb_rate_mps": 0.0}
+    _validate_fails(tmp_path, capsys, _write(tmp_path, _good_text(trajectory=still)), "trajectory:",
+                    "desired speed at t = 0 is 0 m/s", "match_desired")
+
+
+def test_outages_and_gusts_outside_the_run_are_refused(tmp_path, capsys):
+    for window in ([100.0, 200.0], [-50.0, -10.0]):  # the run lasts 60 s
+        sensors = {"grade": "typical", "gnss_outages_s": [window]}
+        _validate_fails(tmp_path, capsys, _write(tmp_path, _good_text(sensors=sensors)),
+                        "sensors.gnss_outages_s[0]:", "outside the run [0, 60)")
+    sensors = {"grade": "typical", "gnss_outages_s": [[-5.0, 10.0], [5.0, 20.0]]}  # overlapping the run: fine
+    assert load_scenario(_write(tmp_path, _good_text(sensors=sensors), "ok.yaml")).sensors.gnss_outages_s
+    d = yaml.safe_load(_jsbsim_text(50))
+    d["plant"]["wind"] = {"gust": {"start_s": 1e6, "magnitude_mps": 3.0}}
+    _validate_fails(tmp_path, capsys, _write(tmp_path, yaml.safe_dump(d)), "plant.wind.gust.start_s:",
+                    "not before the end of the run")
+
+
+@pytest.mark.parametrize("key, raw, words", [
+    ("guidance.fixedwing.hold_energy", "1", ["valid boolean"]),
+    ("obstacles.0.waypoints.0.on_path", '"yes"', ["valid boolean"]),
+    ("seed", '"7"', ["whole number, not text"]),
+    ("seed", "3.5", ["fractional part"]),
+])
+def test_numbers_and_text_are_not_booleans_or_whole_numbers(tmp_path, capsys, key, raw, words):
+    obstacles = [{"radius_m": 5.0, "waypoints": [{"t_s": 20.0, "on_path": True}]}]
+    text = _with(key, raw, obstacles=obstacles) if key.startswith("obstacles") else _with(key, raw)
+    _validate_fails(tmp_path, capsys, _write(tmp_path, text), key.replace(".0.", "[0]."), *words)
+
+
+def test_seed_written_as_a_whole_float_is_that_seed(tmp_path):
+    assert load_scenario(_write(tmp_path, _good_text(seed=3.0))).seed == 3
+
+
+def test_substeps_count_against_the_step_limit(tmp_path, capsys):
+    line = _validate_fails(tmp_path, capsys, _write(tmp_path, _with("plant.substeps", "1000", duration_s=10000.0)),
+                           "plant.substeps:", "over the limit")
+    assert "at most 1 substeps" in line
+
+
+@pytest.mark.parametrize("key, value", [("imu.gyro_bias_frd_radps", [1e4, 0.0, 0.0]),
+                                        ("imu.gyro_noise_sd_radps", 1e6), ("imu.gyro_drift_radps_per_s", 1e4),
+                                        ("imu.accel_noise_sd_mps2", 1e3), ("air_data.static_bias_Pa", 1e7)])
+def test_sensor_figures_beyond_the_sensors_range_are_refused(tmp_path, capsys, key, value):
+    block, name = key.split(".")
+    sensors = {"grade": "typical", block: {name: value}}
+    _validate_fails(tmp_path, capsys, _write(tmp_path, _good_text(sensors=sensors)), f"sensors.{key}")
+
+
+def test_extends_chains_and_campaign_parents_are_named(tmp_path, capsys):
+    _write(tmp_path, _good_text(), "f0.yaml")
+    for i in range(1, 30):
+        _write(tmp_path, f"extends: f{i - 1}.yaml\n", f"f{i}.yaml")
+    assert load_scenario(tmp_path / "f15.yaml").name
+    _validate_fails(tmp_path, capsys, tmp_path / "f29.yaml", "extends:", "a chain of more than 20 files")
+    camp = _write(tmp_path, "name: c\nbase: f0.yaml\nseed: 1\n", "camp.yaml")
+    _validate_fails(tmp_path, capsys, _write(tmp_path, f"extends: {camp}\n"), "extends:", "is a campaign file")
+
+
+def test_a_directory_where_an_output_file_goes_is_refused_before_the_run(tmp_path, capsys):
+    out = tmp_path / "out"
+    (out / "timeseries.csv").mkdir(parents=True)
+    assert main(["run", str(PAPER / "case1.yaml"), "--out", str(out)]) == 2
+    assert "directory named timeseries.csv" in _one_line(capsys.readouterr().err)

@@ -49,3 +49,20 @@ def test_exponential_step_matches_the_ode():
         r = relaxation_rates(fine, te.omega, te.omega_u, te.omega_l, 2.0, 0.0, 0.8, 0.8)
         fine = RelaxationAxis(*(x + 1e-5 * dx for x, dx in zip(fine, r)))
     assert all(math.isclose(a, b, rel_tol=1e-4, abs_tol=1e-7) for a, b in zip(coarse, fine))
+
+
+def test_a_collapsed_band_is_an_arithmetic_fault_the_simulation_names_diverged():
+    """The guidance clips e into (E_l, E_u) first, so (17) failing means the band itself collapsed (relaxation
+    signals past what a float separates, 3e40 was seen with a wild gyro): an ArithmeticError, which
+    safewing.sim reports as the named status `diverged`, not an internal error."""
+    import pytest
+
+    from guidance.transformed_error import clip_into_bounds
+
+    big = -3.1292787893310374e40
+    e, _ = clip_into_bounds(big, big, big)
+    with pytest.raises(ArithmeticError, match=r"eq. \(17\) needs E_l < e < E_u"):
+        transformed_error(e, big, big)
+    with pytest.raises(ArithmeticError):
+        transformed_error(float("nan"), 1.0, -1.0)
+    assert transformed_error(0.0, 1.0, -1.0).eps == 0.0
