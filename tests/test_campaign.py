@@ -21,7 +21,7 @@ import yaml
 
 from fdm_bridge.seeds import SCENARIO_SEED_MAX, generator_state, jsbsim_seed
 from safewing.campaign.expand import Campaign, drawn_seed
-from safewing.campaign.spec import load_campaign
+from safewing.campaign.spec import CampaignError, load_campaign
 from safewing.campaign.store import DirectoryLock, RunStore
 from safewing.campaign.worker import TEST_FAULTS_ENV
 from safewing.cli import main
@@ -163,6 +163,53 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path, capsys, fields, expected):
     assert err.count("\n") == 1 and expected in err and "Traceback" not in err, err
     assert err.startswith(f"safewing: error: {camp}: ")
     assert not out.exists()  # nothing written, nothing run
+
+
+def _one_line(err: str, camp: Path, *words: str) -> str:
+    """The one stderr line of bad input: it names the campaign file and contains every word."""
+    assert err.count("\n") == 1 and "Traceback" not in err, err
+    assert err.startswith(f"safewing: error: {camp}: ") and all(w in err for w in words), err
+    return err
+
+
+# 21 numeric paths of the Case 3 base: 10 levels each is 10**21 grid points, more than a 64-bit index holds
+AXES = ["plant.mass_kg", "plant.drag.k_Ns2pm2", "initial.pos_m[0]", "initial.pos_m[1]", "initial.pos_m[2]",
+        "trajectory.radius_m", "obstacles[0].radius_m", "obstacles[1].radius_m", "guidance.r_s_m",
+        "guidance.u_max[0]", "guidance.u_max[1]", "guidance.u_max[2]", "guidance.ppc.g1", "guidance.ppc.g2",
+        "guidance.cbf.c1", "guidance.cbf.c2", "guidance.cbf.c3", "guidance.ptdo.gamma", "guidance.ptdo.Tc_s",
+        "guidance.ptdo.beta", "guidance.relaxation.M1"]
+
+
+@pytest.mark.parametrize("command", [["validate"], ["campaign", "--check"], ["campaign", "--check", "--yes"]])
+def test_a_grid_past_any_index_is_refused_at_load(tmp_path, capsys, command):
+    """21 axes x 10 levels: np.unravel_index died with 'dimensions are too large' (a traceback)."""
+    camp = write_campaign(tmp_path, grid={p: {"scale": [1 + 0.001 * k for k in range(10)]} for p in AXES})
+    argv = [command[0], str(camp), *(["--out", str(tmp_path / "o")] if command[0] == "campaign" else []),
+            *command[1:]]
+    assert main(argv) == 2
+    _one_line(capsys.readouterr().err, camp, "grid: 1e+21 grid points (21 axes), one run each: too many",
+              "at most 1,000,000 runs")
+    assert not (tmp_path / "o").exists()
+
+
+def test_huge_runs_per_point_is_refused_before_any_directory(tmp_path, capsys):
+    """runs_per_point 1e23 built a list of 1e23 indices (MemoryError, exit 1, campaign.lock left behind)."""
+    camp = write_campaign(tmp_path, runs_per_point=99999999999999999999999)
+    with pytest.raises(CampaignError, match="runs_per_point: 1e\\+23 runs per point: too many"):
+        load_campaign(camp)  # at load (and so before the run below could build anything on the old code)
+    out = tmp_path / "o"
+    assert main(["campaign", str(camp), "--out", str(out), "--yes", "--serial"]) == 2
+    _one_line(capsys.readouterr().err, camp, "runs_per_point:", "at most 1,000,000 runs")
+    assert not out.exists()
+
+
+def test_grid_points_times_runs_per_point_is_bounded(tmp_path, capsys):
+    camp = write_campaign(tmp_path, grid={"seed": [1, 2, 3]}, runs_per_point=500_000)
+    assert main(["validate", str(camp)]) == 2
+    _one_line(capsys.readouterr().err, camp, "grid: 3 grid points (1 axis) x 500,000 runs per point = "
+              "1,500,000 runs: too many (allowed: at most 1,000,000 runs per campaign")
+    camp = write_campaign(tmp_path, grid={"seed": [1, 2]}, runs_per_point=500_000, max_runs=1_000_000)
+    assert main(["campaign", str(camp), "--out", str(tmp_path / "o"), "--check"]) == 0  # at the limit: fine
 
 
 def test_size_limit_yields_to_yes(tmp_path, capsys):

@@ -20,6 +20,7 @@ from safewing.campaign.spec import (
     CampaignError,
     CampaignSpec,
     _format_error,
+    check_size,
     expansion_identity,
     frozen_json,
     load_campaign,
@@ -87,10 +88,13 @@ def stored_spec(directory: Path) -> CampaignSpec | None:
     frozen = read_frozen(directory)
     if frozen is None:
         return None
+    source = str(Path(directory) / FROZEN)
     try:
-        return CampaignSpec.model_validate(frozen)
+        spec = CampaignSpec.model_validate(frozen)
     except ValidationError as exc:
-        raise CampaignError(_format_error(str(Path(directory) / FROZEN), exc)) from None
+        raise CampaignError(_format_error(source, exc)) from None
+    check_size(spec, source)
+    return spec
 
 
 def _time_limit_problem(x: float) -> str | None:

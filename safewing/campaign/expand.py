@@ -109,9 +109,11 @@ class Campaign:
 
     def grid_levels(self, point: int) -> list[int]:
         """The level index along each grid axis of one grid point (last axis fastest)."""
-        if not self.axes:
-            return []
-        return [int(k) for k in np.unravel_index(point, self.shape)]
+        levels = []
+        for n in reversed(self.shape):  # Python ints: numpy's unravel_index refuses shapes past 2**63 points
+            point, k = divmod(point, n)
+            levels.append(k)
+        return levels[::-1]
 
     def seed_sequence(self, index: int) -> np.random.SeedSequence:
         """Run `index`'s own SeedSequence (shared by its replicate number with common_seeds)."""

@@ -8,6 +8,7 @@ directory holds everything needed to re-expand any run exactly, whatever happens
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Annotated, Any, Literal, Union
 
@@ -20,6 +21,8 @@ from safewing.quantities import Int, Real
 from safewing.scenario import ScenarioError, deep_merge, load_scenario_dict
 
 DEFAULT_MAX_RUNS = 10_000
+MAX_CAMPAIGN_RUNS = 1_000_000  # grid points x runs_per_point of any campaign, --yes or not (a Dask graph,
+# the store and the tables of a million runs are still workable; past that, split the campaign)
 DEFAULT_TIME_LIMIT_S = 900.0
 MAX_TIME_LIMIT_S = 1e6  # 11.6 days per run; threading.Timer (the watchdog) refuses more than TIMEOUT_MAX
 
@@ -184,7 +187,7 @@ class CampaignSpec(Strict):
     samples: Annotated[Int, Field(ge=1)] | None = None
     common_seeds: bool = False
     time_limit_s: Annotated[Real, Field(gt=0, le=MAX_TIME_LIMIT_S)] = DEFAULT_TIME_LIMIT_S
-    max_runs: Annotated[Int, Field(ge=1)] = DEFAULT_MAX_RUNS
+    max_runs: Annotated[Int, Field(ge=1, le=MAX_CAMPAIGN_RUNS)] = DEFAULT_MAX_RUNS
     worst: Annotated[Int, Field(ge=0)] = 10
 
     @model_validator(mode="after")
@@ -224,6 +227,42 @@ def _grid_axis(source: str, path: str, raw: Any) -> GridAxis:
     if axis.values is not None and axis.scale is not None:
         raise CampaignError(f"{where}: give values or scale, not both")
     return axis
+
+
+def _level_count(axis: Any) -> int:
+    """The number of levels of a grid entry (raw or frozen); 0 for an entry that is not well formed (the
+    entry's own check says what is wrong with it)."""
+    if isinstance(axis, list):
+        return len(axis)
+    if isinstance(axis, dict):
+        for key in ("values", "scale"):
+            if isinstance(axis.get(key), list):
+                return len(axis[key])
+    return 0
+
+
+def _big(n: int) -> str:
+    """A count for a message: exact up to a trillion, then rounded (a product of many axes can have more
+    digits than a float or Python's int printing holds)."""
+    if n < 10**12:
+        return f"{n:,}"
+    return f"{float(n):.2g}" if n < 10**300 else f"about 10^{int(math.log10(n))}"
+
+
+def check_size(spec: CampaignSpec, source: str) -> None:
+    """Grid points x runs per point within MAX_CAMPAIGN_RUNS (Python ints: no overflow, however many axes);
+    raises CampaignError naming the key that makes the campaign too big."""
+    limit = f"allowed: at most {MAX_CAMPAIGN_RUNS:,} runs per campaign, --yes or not; split it into campaigns"
+    key = "runs_per_point" if spec.runs_per_point is not None else "samples"
+    if spec.replicates > MAX_CAMPAIGN_RUNS:
+        raise CampaignError(f"{source}: {key}: {_big(spec.replicates)} runs per point: too many ({limit})")
+    points = math.prod(_level_count(a) for a in spec.grid.values())
+    runs = points * spec.replicates
+    if runs > MAX_CAMPAIGN_RUNS:
+        axes = f"{len(spec.grid)} ax{'is' if len(spec.grid) == 1 else 'es'}"
+        each = (", one run each" if spec.replicates == 1
+                else f" x {spec.replicates:,} runs per point = {_big(runs)} runs")
+        raise CampaignError(f"{source}: grid: {_big(points)} grid points ({axes}){each}: too many ({limit})")
 
 
 def _scaled(base_value: Any, factor: float) -> Any:
@@ -297,6 +336,7 @@ def parse_campaign(text: str, source: str, root: Path) -> CampaignSpec:
         spec = CampaignSpec.model_validate(data)
     except ValidationError as exc:
         raise CampaignError(_format_error(source, exc)) from None
+    check_size(spec, source)
     if isinstance(spec.base, str):
         try:
             base = load_scenario_dict(root / spec.base)
