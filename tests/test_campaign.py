@@ -21,6 +21,7 @@ import yaml
 
 from fdm_bridge.seeds import SCENARIO_SEED_MAX, generator_state, jsbsim_seed
 from safewing.campaign.expand import Campaign, drawn_seed
+from safewing.campaign.paths import with_values
 from safewing.campaign.spec import CampaignError, load_campaign
 from safewing.campaign.store import DirectoryLock, RunStore
 from safewing.campaign.worker import TEST_FAULTS_ENV
@@ -133,6 +134,14 @@ def test_distributions_and_labels(tmp_path):
     assert r.scenario["guidance"]["observer"] == "ftdo_ured" and r.shown["guidance.observer"] == "URED"
 
 
+def test_shared_values_leave_the_base_alone():
+    base = {"plant": {"mass_kg": 5.0, "drag": {"k": 1}}, "initial": {"pos_m": [1, 2, 3]}, "other": {"x": [1]}}
+    out = with_values(base, {"initial.pos_m[2]": 9, "plant.drag.k": 2, "sensors.pos_noise_m": 0.1}, shared=True)
+    assert base == {"plant": {"mass_kg": 5.0, "drag": {"k": 1}}, "initial": {"pos_m": [1, 2, 3]}, "other": {"x": [1]}}
+    assert out["initial"]["pos_m"] == [1, 2, 9] and out["plant"]["drag"] == {"k": 2} and out["other"] is base["other"]
+    assert out["sensors"] == {"pos_noise_m": 0.1}
+
+
 # --- bad input: one line, exit 2, nothing run ----------------------------------------------------------
 
 BAD = [
@@ -210,6 +219,22 @@ def test_grid_points_times_runs_per_point_is_bounded(tmp_path, capsys):
               "1,500,000 runs: too many (allowed: at most 1,000,000 runs per campaign")
     camp = write_campaign(tmp_path, grid={"seed": [1, 2]}, runs_per_point=500_000, max_runs=1_000_000)
     assert main(["campaign", str(camp), "--out", str(tmp_path / "o"), "--check"]) == 0  # at the limit: fine
+
+
+def test_the_values_checked_before_any_run_are_bounded(tmp_path, capsys):
+    """Each grid level is validated alone on the base (about 1 ms each): 125,000 levels took 112 s to
+    validate. At most 5,000 levels and distribution values in all, refused at load before any is validated."""
+    masses = [round(1 + k / 1000, 3) for k in range(5001)]
+    camp = write_campaign(tmp_path, grid={"plant.mass_kg": masses})
+    assert main(["validate", str(camp)]) == 2
+    _one_line(capsys.readouterr().err, camp, "grid.plant.mass_kg: 5,001 levels: too many (allowed: at most "
+              "5,000 grid levels and distribution values per campaign")
+    camp = write_campaign(tmp_path, grid={"plant.mass_kg": masses[:3000]}, random={
+        "initial.pos_m[2]": {"dist": "choice", "values": list(range(5, 2006))}})
+    assert main(["campaign", str(camp), "--out", str(tmp_path / "o"), "--check"]) == 2
+    _one_line(capsys.readouterr().err, camp, "random.initial.pos_m[2]: 2,001 values to check, 5,001 with the axes "
+              "before it: too many")
+    assert not (tmp_path / "o").exists()
 
 
 def test_size_limit_yields_to_yes(tmp_path, capsys):

@@ -147,7 +147,7 @@ class Campaign:
     def _validate(self, where: str, values: dict[str, Any]) -> None:
         """Set `values` on the base, validate; a problem becomes '<campaign>: <where>: <problem>'."""
         try:
-            data = with_values(self.spec.base, values)
+            data = with_values(self.spec.base, values, shared=True)  # validation reads it, never changes it
         except PathError as exc:
             raise CampaignError(f"{self.source}: {where}: {exc}") from None
         try:

@@ -56,9 +56,15 @@ def get_path(data: Any, path: str) -> Any:
     return cur
 
 
-def set_path(data: dict, path: str, value: Any) -> None:
+def _shallow(x: Any) -> Any:
+    return dict(x) if isinstance(x, dict) else list(x) if isinstance(x, list) else x
+
+
+def set_path(data: dict, path: str, value: Any, shared: bool = False) -> None:
     """Set `path` in place. Missing mappings on the way are created (so `sensors.pos_noise_m` works on a base
-    without a `sensors` section: validation decides whether the key exists); list items must already exist."""
+    without a `sensors` section: validation decides whether the key exists); list items must already exist.
+    shared=True: each mapping or list on the way is replaced by a shallow copy first, so a `data` that shares
+    its sections with another mapping (see with_values) changes alone."""
     parts = parse_path(path)
     cur: Any = data
     for n, p in enumerate(parts[:-1]):
@@ -73,6 +79,8 @@ def set_path(data: dict, path: str, value: Any) -> None:
                 if isinstance(nxt, int):
                     raise PathError(f"{_where(parts, n + 1)} is not a list in the base scenario")
                 cur[p] = {}
+        if shared:
+            cur[p] = _shallow(cur[p])
         cur = cur[p]
     last = parts[-1]
     if isinstance(last, int):
@@ -85,9 +93,11 @@ def set_path(data: dict, path: str, value: Any) -> None:
         cur[last] = copy.deepcopy(value)
 
 
-def with_values(base: dict, values: dict[str, Any]) -> dict:
-    """A deep copy of `base` with every (path, value) set, in order."""
-    out = copy.deepcopy(base)
+def with_values(base: dict, values: dict[str, Any], shared: bool = False) -> dict:
+    """A deep copy of `base` with every (path, value) set, in order. shared=True copies only the mappings and
+    lists along the paths and shares every other section with `base`: for a result that is read, never
+    changed (validating one grid level: a deep copy of the base per level was half the time of a check)."""
+    out = dict(base) if shared else copy.deepcopy(base)
     for path, value in values.items():
-        set_path(out, path, value)
+        set_path(out, path, value, shared)
     return out

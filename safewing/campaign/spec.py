@@ -8,21 +8,19 @@ directory holds everything needed to re-expand any run exactly, whatever happens
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 from typing import Annotated, Any, Literal, Union
 
 from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, ValidationError, model_validator
 
 from safewing import yaml_input
+from safewing.campaign.limits import MAX_CAMPAIGN_RUNS, size_problem
 from safewing.campaign.paths import PathError, get_path, parse_path
 from safewing.pydantic_errors import format_validation_error
 from safewing.quantities import Int, Real
 from safewing.scenario import ScenarioError, deep_merge, load_scenario_dict
 
 DEFAULT_MAX_RUNS = 10_000
-MAX_CAMPAIGN_RUNS = 1_000_000  # grid points x runs_per_point of any campaign, --yes or not (a Dask graph,
-# the store and the tables of a million runs are still workable; past that, split the campaign)
 DEFAULT_TIME_LIMIT_S = 900.0
 MAX_TIME_LIMIT_S = 1e6  # 11.6 days per run; threading.Timer (the watchdog) refuses more than TIMEOUT_MAX
 
@@ -229,40 +227,11 @@ def _grid_axis(source: str, path: str, raw: Any) -> GridAxis:
     return axis
 
 
-def _level_count(axis: Any) -> int:
-    """The number of levels of a grid entry (raw or frozen); 0 for an entry that is not well formed (the
-    entry's own check says what is wrong with it)."""
-    if isinstance(axis, list):
-        return len(axis)
-    if isinstance(axis, dict):
-        for key in ("values", "scale"):
-            if isinstance(axis.get(key), list):
-                return len(axis[key])
-    return 0
-
-
-def _big(n: int) -> str:
-    """A count for a message: exact up to a trillion, then rounded (a product of many axes can have more
-    digits than a float or Python's int printing holds)."""
-    if n < 10**12:
-        return f"{n:,}"
-    return f"{float(n):.2g}" if n < 10**300 else f"about 10^{int(math.log10(n))}"
-
-
 def check_size(spec: CampaignSpec, source: str) -> None:
-    """Grid points x runs per point within MAX_CAMPAIGN_RUNS (Python ints: no overflow, however many axes);
-    raises CampaignError naming the key that makes the campaign too big."""
-    limit = f"allowed: at most {MAX_CAMPAIGN_RUNS:,} runs per campaign, --yes or not; split it into campaigns"
-    key = "runs_per_point" if spec.runs_per_point is not None else "samples"
-    if spec.replicates > MAX_CAMPAIGN_RUNS:
-        raise CampaignError(f"{source}: {key}: {_big(spec.replicates)} runs per point: too many ({limit})")
-    points = math.prod(_level_count(a) for a in spec.grid.values())
-    runs = points * spec.replicates
-    if runs > MAX_CAMPAIGN_RUNS:
-        axes = f"{len(spec.grid)} ax{'is' if len(spec.grid) == 1 else 'es'}"
-        each = (", one run each" if spec.replicates == 1
-                else f" x {spec.replicates:,} runs per point = {_big(runs)} runs")
-        raise CampaignError(f"{source}: grid: {_big(points)} grid points ({axes}){each}: too many ({limit})")
+    """The campaign's run count and the values checked before any run within their limits (limits.py)."""
+    problem = size_problem(spec)
+    if problem:
+        raise CampaignError(f"{source}: {problem}")
 
 
 def _scaled(base_value: Any, factor: float) -> Any:
