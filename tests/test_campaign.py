@@ -159,6 +159,13 @@ BAD = [
      "random.plant.mass_kg: value -2.0: plant.mass_kg: Input should be greater than 0"),
     ({"grid": {"seed": list(range(11))}, "runs_per_point": 1000}, "has 11000 runs (11 x 1000), more than the limit"),
     ({"frobnicate": 1}, "frobnicate: unknown key"),
+    # repeated levels fly identical runs (with a seed axis, the same seed twice)
+    ({"grid": {"seed": [5, 5, 5]}}, "grid.seed: value 5 is repeated, at [0] and [1]: identical levels fly "
+                                    "identical runs (allowed: distinct levels on an axis)"),
+    ({"grid": {"plant.mass_kg": [5, 4, 5.0]}}, "grid.plant.mass_kg: value 5.0 is repeated, at [0] and [2]"),
+    ({"grid": {"plant.mass_kg": {"scale": [1.0, 0.5, 1.0]}}}, "scale 1.0 (value 5.0) is repeated, at [0] and [2]"),
+    ({"grid": {"guidance.relaxation": [{"M1": 0.8, "M2": 0.8}, {"M2": 0.8, "M1": 0.8}]}},
+     "grid.guidance.relaxation: value {'M2': 0.8, 'M1': 0.8} is repeated, at [0] and [1]"),
     ({"base": "nothere.yaml"}, "base: "),
 ]
 

@@ -246,6 +246,33 @@ def _scaled(base_value: Any, factor: float) -> Any:
     raise PathError(f"scale needs a number (or list of numbers) at this path, the base has {base_value!r}")
 
 
+def _level_key(v: Any) -> Any:
+    """A hashable stand-in for a level: equal for levels that fly the same run (5 and 5.0; mappings in any key
+    order), different for levels that do not (5 and '5', 1 and true)."""
+    if isinstance(v, (bool, str)) or v is None:
+        return (type(v).__name__, v)
+    if isinstance(v, (int, float)):
+        return ("number", v)
+    if isinstance(v, list):
+        return ("list", tuple(_level_key(x) for x in v))
+    if isinstance(v, dict):
+        return ("mapping", frozenset((k, _level_key(x)) for k, x in v.items()))
+    return ("other", repr(v))
+
+
+def _refuse_repeats(where: str, values: list[Any], scale: list[float] | None) -> None:
+    """CampaignError for the first level that repeats an earlier one: identical runs, and with common seeds or
+    a `seed` axis the same seed (the same turbulence and noise) twice."""
+    first: dict[Any, int] = {}
+    for j, v in enumerate(values):
+        i = first.setdefault(_level_key(v), j)
+        if i != j:
+            shown = repr(v) if len(repr(v)) <= 80 else repr(v)[:77] + "..."
+            what = f"scale {scale[j]!r} (value {shown})" if scale is not None else f"value {shown}"
+            raise CampaignError(f"{where}: {what} is repeated, at [{i}] and [{j}]: identical levels fly identical "
+                                "runs (allowed: distinct levels on an axis)")
+
+
 def freeze(spec: CampaignSpec, source: str, base: dict) -> CampaignSpec:
     """The campaign with the base scenario inlined (overrides applied) and the grid's levels explicit."""
     merged = deep_merge(base, spec.overrides)
@@ -259,6 +286,7 @@ def freeze(spec: CampaignSpec, source: str, base: dict) -> CampaignSpec:
                 values = [_scaled(get_path(merged, path), f) for f in axis.scale]
         except PathError as exc:
             raise CampaignError(f"{source}: grid.{path}: {exc}") from None
+        _refuse_repeats(f"{source}: grid.{path}", values, axis.scale)
         grid[path] = GridAxis(values=values, scale=axis.scale, labels=axis.labels).model_dump()
     for path in spec.random:
         try:
