@@ -274,6 +274,21 @@ def test_time_limit_must_be_a_finite_positive_number(tmp_path, capsys, value):
     assert not out.exists()
 
 
+@pytest.mark.parametrize("workers", ["0", "257", "100000"])
+def test_workers_must_be_a_sane_number(tmp_path, capsys, monkeypatch, workers):
+    """--workers went straight to LocalCluster(n_workers=...): 100000 worker processes."""
+    import safewing.campaign.executor
+
+    monkeypatch.setattr(safewing.campaign.executor, "make_executor", lambda *a, **k: pytest.fail("started"))
+    camp = write_campaign(tmp_path, grid={"seed": [1, 2]})
+    out = tmp_path / "o"
+    assert main(["campaign", str(camp), "--out", str(out), "--workers", workers]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith(f"safewing: error: --workers: {workers} local worker processes "
+                                                   "is out of range (allowed: 1 .. 256; this machine has "), err
+    assert not out.exists()
+
+
 def test_time_limit_in_the_campaign_file_must_be_finite(tmp_path, capsys):
     camp = tmp_path / "c.yaml"
     camp.write_text(f"name: t\nbase: {CASE3}\nseed: 1\ntime_limit_s: .inf\n")

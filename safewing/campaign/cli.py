@@ -28,6 +28,8 @@ from safewing.campaign.spec import (
 from safewing.campaign.store import FROZEN, DirectoryLock, RunStore, frame, read_frozen, write_frozen, write_tables
 from safewing.campaign.worker import MAX_TIME_LIMIT_S
 
+MAX_WORKERS = 256  # local worker processes (each a Python process with numpy, Dask and the plant models loaded)
+
 
 class CoordinatorError(Exception):
     """The coordinator (not a run) failed: an internal error, exit 1."""
@@ -43,7 +45,8 @@ def register(sub) -> None:
                                    "DIR/report.md with figures. See docs/campaigns.md.")
     c.add_argument("campaign", help="campaign YAML file (see scenarios/campaigns/)")
     c.add_argument("--out", required=True, metavar="DIR", help="campaign directory (created if missing)")
-    c.add_argument("--workers", type=int, metavar="N", help="local worker processes (default: the CPU count)")
+    c.add_argument("--workers", type=int, metavar="N", help="local worker processes (default: the CPU count; at most "
+                   f"{MAX_WORKERS})")
     c.add_argument("--scheduler", metavar="ADDRESS", help="submit to an existing Dask scheduler, e.g. tcp://host:8786")
     c.add_argument("--serial", action="store_true", help="run in this process, one run after another (no cluster)")
     c.add_argument("--resume", action="store_true", help="continue the campaign already in DIR: skip finished runs")
@@ -73,8 +76,10 @@ def _say(msg: str) -> None:
 
 
 def _positive(args) -> str | None:
-    if args.workers is not None and args.workers < 1:
-        return f"--workers: must be >= 1, got {args.workers}"
+    if args.workers is not None and not 1 <= args.workers <= MAX_WORKERS:
+        return (f"--workers: {args.workers} local worker processes is out of range (allowed: 1 .. {MAX_WORKERS}; "
+                "this machine has "
+                f"{os.cpu_count() or 'an unknown number of'} CPUs, the default is one worker per CPU)")
     if args.time_limit is not None and _time_limit_problem(args.time_limit):
         return f"--time-limit: {_time_limit_problem(args.time_limit)}"
     if args.serial and args.scheduler:
