@@ -517,6 +517,47 @@ def test_replay_is_exact(tmp_path, capsys):
     assert "run index 99 out of range" in capsys.readouterr().err
 
 
+@pytest.fixture(scope="module")
+def one_run_campaign(tmp_path_factory) -> Path:
+    tmp = tmp_path_factory.mktemp("one_run")
+    camp = write_campaign(tmp, grid={"seed": [1]})
+    assert main(["campaign", str(camp), "--out", str(tmp / "o"), "--serial"]) == 0
+    return tmp / "o"
+
+
+DAMAGED_ROWS = {  # what runs.jsonl holds instead of run 0's row -> what the replay says about it
+    "margin_text": ('{"run_index":0,"status":"ok","min_margin_m":"x"}', "holds min_margin_m x, not a number"),
+    "margin_list": ('{"run_index":0,"status":"ok","min_margin_m":[1]}', "holds min_margin_m [1], not a number"),
+    "margin_bool": ('{"run_index":0,"status":"ok","min_margin_m":true}', "holds min_margin_m True, not a number"),
+    "margin_huge": ('{"run_index":0,"status":"ok","min_margin_m":1' + "0" * 400 + "}", "not a number"),
+    "status_list": ('{"run_index":0,"status":["ok"],"min_margin_m":1.0}', "recorded status ['ok'] for this run"),
+    "status_newline": ('{"run_index":0,"status":"o\\nk"}', "recorded status 'o\\nk' for this run"),
+    "index_text": ('{"run_index":"0","status":"ok","min_margin_m":"x"}', None),  # not a row: skipped
+    "index_digits": ('{"run_index":1' + "0" * 5000 + "}", None),
+    "nested": ("[" * 100_000, None),
+    "not_utf8": (b"\xff\xfe{".decode("latin-1"), None),
+}
+
+
+@pytest.mark.parametrize("damage", sorted(DAMAGED_ROWS))
+def test_replay_of_a_damaged_row_is_a_note(tmp_path, capsys, one_run_campaign, damage):
+    """A row the replay cannot compare with (runs.jsonl edited or damaged) made it die with a TypeError
+    traceback (exit 1) after the flight; the replay itself is fine, so a one-line note and exit 0."""
+    import shutil
+
+    d = tmp_path / "o"
+    shutil.copytree(one_run_campaign, d)
+    line, note = DAMAGED_ROWS[damage]
+    (d / "runs.jsonl").write_bytes(line.encode("latin-1" if damage == "not_utf8" else "utf-8") + b"\n")
+    capsys.readouterr()
+    assert main(["replay", str(d), "0", "--out", str(tmp_path / "r"), "--no-figures"]) == 0
+    cap = capsys.readouterr()
+    assert cap.err == "" and (tmp_path / "r" / "summary.json").is_file(), cap.err
+    lines = cap.out.splitlines()
+    assert lines[0].startswith("run 0 (seed=1; seed 1): status ok"), cap.out
+    assert lines[1:] == ([] if note is None else [lines[1]]) and (note is None or note in lines[1]), cap.out
+
+
 def test_shipped_campaigns_check(capsys):
     shipped = shipped_campaigns()
     assert len(shipped) >= 3

@@ -265,17 +265,56 @@ def cmd_replay(args) -> int:
         return _err(str(exc))
     out = Path(args.out) if args.out else d / "replay" / f"run_{args.run_index}"
     res, summary = run_scenario(sc, out, figures=not args.no_figures, acmi=True)
-    stored = next((r for r in RunStore(d).rows() if r.get("run_index") == args.run_index), None)
     mm = ", ".join("n/a" if m is None else f"{m:.3f} m" for m in summary["min_margin"]) or "no obstacles"
     _say(f"run {args.run_index} ({', '.join(f'{k}={v!r}' for k, v in rs.params.items()) or 'base'}; seed "
          f"{rs.seed}): status {summary['status']}{collision_note(summary)} | min margin {mm} -> {out}")
-    if stored is not None and stored.get("status") == summary["status"] and stored.get("min_margin_m") is not None:
-        same = abs(stored["min_margin_m"] - min(m for m in summary["min_margin"] if m is not None)) < 1e-9
-        _say("matches the campaign's row" if same else "note: differs from the campaign's row "
-             f"(stored min margin {stored['min_margin_m']:.6g} m)")
-    elif stored is not None:
-        _say(f"note: the campaign recorded status {stored.get('status')} for this run")
+    note = row_note(_stored_row(d, args.run_index), summary)
+    if note:
+        _say(note)
     if res.status.value == "internal_error":
         print(f"safewing: internal error during the run (outputs written): {res.detail}", file=sys.stderr)
         return 1
     return 0
+
+
+def _stored_row(d: Path, index: int) -> dict | None:
+    """The campaign's row of run `index` (the last one stored, as in the tables), None if there is none."""
+    rows = [r for r in RunStore(d).rows() if r["run_index"] == index]
+    return rows[-1] if rows else None
+
+
+def _as_float(x: object) -> float | None:
+    """A stored number as a float; None for anything else (text, true/false, a list, an int past a float)."""
+    if not isinstance(x, (int, float)) or isinstance(x, bool):
+        return None
+    try:
+        return float(x)
+    except OverflowError:
+        return None
+
+
+def _clip(x: object) -> str:
+    """A stored value for a one-line note: plain text as it is, anything else (or text with a line break) as
+    its repr, at most 60 characters."""
+    text = x if isinstance(x, str) and x.isprintable() else repr(x)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def row_note(stored: dict | None, summary: dict) -> str | None:
+    """How the replay compares with the campaign's row: a match, a difference, or a row that cannot be compared
+    (a damaged runs.jsonl: the replay itself stands). None when the campaign stored no row for the run."""
+    if stored is None:
+        return None
+    if stored.get("status") != summary["status"]:
+        return f"note: the campaign recorded status {_clip(stored.get('status'))} for this run"
+    raw = stored.get("min_margin_m")
+    kept = _as_float(raw)
+    margins = [m for m in summary["min_margin"] if m is not None]
+    flown = min(margins) if margins else None
+    if raw is not None and kept is None:
+        return (f"note: the campaign's row holds min_margin_m {_clip(raw)}, not a number: it cannot be compared "
+                "with the replay (runs.jsonl damaged?)")
+    if kept is None and flown is None or kept is not None and flown is not None and abs(kept - flown) < 1e-9:
+        return "matches the campaign's row"
+    shown = "none" if kept is None else f"{kept:.6g} m"
+    return f"note: differs from the campaign's row (stored min margin {shown})"

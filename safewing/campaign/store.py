@@ -87,6 +87,10 @@ def _json_default(x: Any) -> Any:
     raise TypeError(f"cannot store {type(x).__name__} in a row")
 
 
+def _is_index(x: Any) -> bool:
+    return isinstance(x, int) and not isinstance(x, bool) and x >= 0
+
+
 class RunStore:
     """Append-only JSON-lines store of finished runs."""
 
@@ -109,16 +113,17 @@ class RunStore:
             return len(data) - keep
 
     def rows(self) -> Iterator[dict]:
-        """Stored rows in the order they finished (lines that do not parse are skipped)."""
+        """Stored rows in the order they finished. Lines that are not a row (not JSON, not an object, no run
+        index that is a whole number >= 0: a torn or edited file) are skipped."""
         if not self.path.exists():
             return
-        with open(self.path, encoding="utf-8") as fh:
+        with open(self.path, encoding="utf-8", errors="replace") as fh:
             for line in fh:
                 try:
                     row = json.loads(line)
-                except json.JSONDecodeError:
+                except (ValueError, RecursionError):  # JSONDecodeError, an int of > 4300 digits, [[[[...
                     continue
-                if isinstance(row, dict) and "run_index" in row:
+                if isinstance(row, dict) and _is_index(row.get("run_index")):
                     yield row
 
     def done(self) -> set[int]:
