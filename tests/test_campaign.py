@@ -558,6 +558,42 @@ def test_replay_of_a_damaged_row_is_a_note(tmp_path, capsys, one_run_campaign, d
     assert lines[1:] == ([] if note is None else [lines[1]]) and (note is None or note in lines[1]), cap.out
 
 
+def test_replay_out_must_be_a_directory(tmp_path, capsys, monkeypatch, one_run_campaign):
+    """`replay DIR N --out FILE` flew the run, then printed '[Errno 17] File exists'."""
+    import safewing.runner
+
+    monkeypatch.setattr(safewing.runner, "run_scenario", lambda *a, **k: pytest.fail("flew before checking --out"))
+    f = tmp_path / "f"
+    f.write_text("x")
+    for out in (f, f / "sub"):
+        assert main(["replay", str(one_run_campaign), "0", "--out", str(out)]) == 2
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and err.startswith(f"safewing: error: {out}: --out: ") and "Traceback" not in err
+        assert "not a directory" in err, err
+    assert f.read_text() == "x"
+    # the same words as `safewing run --out FILE`
+    assert main(["run", str(CASE3), "--out", str(f)]) == 2
+    assert capsys.readouterr().err == f"safewing: error: {f}: --out: exists and is not a directory; give a directory " \
+        "(created if missing)\n"
+    assert main(["replay", str(one_run_campaign), "0", "--out", str(f)]) == 2
+    assert capsys.readouterr().err == f"safewing: error: {f}: --out: exists and is not a directory; give a directory " \
+        "(created if missing)\n"
+
+
+def test_replay_of_a_plant_that_cannot_start_is_one_line(tmp_path, capsys, monkeypatch, one_run_campaign):
+    """As `safewing run`: a start the plant refuses (no trim there) is bad input, not a traceback."""
+    import safewing.runner
+    from safewing.build import PlantStartError
+
+    def refuse(*a, **k):
+        raise PlantStartError("the airframe cannot start there: no trim")
+
+    monkeypatch.setattr(safewing.runner, "run_scenario", refuse)
+    assert main(["replay", str(one_run_campaign), "0", "--out", str(tmp_path / "r")]) == 2
+    assert capsys.readouterr().err == (f"safewing: error: {one_run_campaign} run 0: initial: the airframe cannot "
+                                       "start there: no trim\n")
+
+
 def test_shipped_campaigns_check(capsys):
     shipped = shipped_campaigns()
     assert len(shipped) >= 3

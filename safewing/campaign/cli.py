@@ -249,6 +249,8 @@ def _execute(executor, campaign: Campaign, store: RunStore, todo: list[int], don
 
 def cmd_replay(args) -> int:
     """Fly one stored run again, exactly, with every output file."""
+    from safewing.build import PlantStartError
+    from safewing.cli import output_dir_problem  # the check of `safewing run --out`, same words
     from safewing.output import collision_note
     from safewing.runner import run_scenario
     from safewing.scenario import ScenarioError, validate_scenario
@@ -264,7 +266,13 @@ def cmd_replay(args) -> int:
     except (CampaignError, ScenarioError) as exc:
         return _err(str(exc))
     out = Path(args.out) if args.out else d / "replay" / f"run_{args.run_index}"
-    res, summary = run_scenario(sc, out, figures=not args.no_figures, acmi=True)
+    problem = output_dir_problem(out)
+    if problem:
+        return _err(problem)
+    try:
+        res, summary = run_scenario(sc, out, figures=not args.no_figures, acmi=True)
+    except PlantStartError as exc:  # as `safewing run`: no trim at the initial state is bad input, not a crash
+        return _err(f"{d} run {args.run_index}: initial: {exc}")
     mm = ", ".join("n/a" if m is None else f"{m:.3f} m" for m in summary["min_margin"]) or "no obstacles"
     _say(f"run {args.run_index} ({', '.join(f'{k}={v!r}' for k, v in rs.params.items()) or 'base'}; seed "
          f"{rs.seed}): status {summary['status']}{collision_note(summary)} | min margin {mm} -> {out}")
