@@ -167,6 +167,9 @@ BAD = [
     ({"grid": {"guidance.relaxation": [{"M1": 0.8, "M2": 0.8}, {"M2": 0.8, "M1": 0.8}]}},
      "grid.guidance.relaxation: value {'M2': 0.8, 'M1': 0.8} is repeated, at [0] and [1]"),
     ({"base": "nothere.yaml"}, "base: "),
+    ({"base": "a\0b.yaml"}, "base: the file name 'a\\x00b.yaml' contains a NUL character (allowed: the name of a "
+                            "scenario file, relative to the campaign file, or an inline mapping)"),
+    ({"base": "\ud800.yaml"}, "base: the file name '\\ud800.yaml' has a character no file name can hold (U+D800)"),
 ]
 
 

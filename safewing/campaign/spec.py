@@ -8,6 +8,7 @@ directory holds everything needed to re-expand any run exactly, whatever happens
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import Annotated, Any, Literal, Union
 
@@ -312,6 +313,19 @@ def load_campaign(path: str | Path) -> CampaignSpec:
     return parse_campaign(text, source, Path(path).parent)
 
 
+def _file_name_problem(name: str) -> str | None:
+    """Why `name` cannot name a file at all (os.stat raises ValueError or UnicodeEncodeError, not OSError,
+    for these), or None."""
+    shown = repr(name) if len(name) <= 80 else repr(name[:77]) + "..."
+    if "\0" in name:
+        return f"the file name {shown} contains a NUL character"
+    try:
+        os.fsencode(name)
+    except UnicodeEncodeError as exc:
+        return f"the file name {shown} has a character no file name can hold (U+{ord(name[exc.start]):04X})"
+    return None
+
+
 def parse_campaign(text: str, source: str, root: Path) -> CampaignSpec:
     """Campaign YAML text -> frozen CampaignSpec; `root` is where a relative `base` path starts."""
     try:
@@ -335,6 +349,10 @@ def parse_campaign(text: str, source: str, root: Path) -> CampaignSpec:
         raise CampaignError(_format_error(source, exc)) from None
     check_size(spec, source)
     if isinstance(spec.base, str):
+        problem = _file_name_problem(spec.base)
+        if problem:
+            raise CampaignError(f"{source}: base: {problem} (allowed: the name of a scenario file, relative to "
+                                "the campaign file, or an inline mapping)")
         try:
             base = load_scenario_dict(root / spec.base)
         except ScenarioError as exc:
