@@ -561,6 +561,24 @@ def test_replay_of_a_damaged_row_is_a_note(tmp_path, capsys, one_run_campaign, d
     assert lines[1:] == ([] if note is None else [lines[1]]) and (note is None or note in lines[1]), cap.out
 
 
+@pytest.mark.parametrize("damage", ["margin_text", "margin_list", "margin_huge", "status_list"])
+def test_resume_on_a_damaged_row_is_one_line(tmp_path, capsys, one_run_campaign, damage):
+    """The tables could not hold such a row: --resume died in pyarrow (a traceback) after the runs."""
+    import shutil
+
+    d = tmp_path / "o"
+    shutil.copytree(one_run_campaign, d)
+    before = (d / "runs.parquet").read_bytes()
+    (d / "runs.jsonl").write_text(DAMAGED_ROWS[damage][0] + "\n")
+    camp = write_campaign(tmp_path, grid={"seed": [1]})
+    assert main(["campaign", str(camp), "--out", str(d), "--serial", "--resume"]) == 2
+    err = capsys.readouterr().err
+    key = "status" if damage == "status_list" else "min_margin_m"
+    assert err.count("\n") == 1 and err.startswith(f"safewing: error: {d / 'runs.jsonl'}: line 1: {key}: "), err
+    assert "remove that line and --resume runs that run again" in err
+    assert (d / "runs.parquet").read_bytes() == before
+
+
 def test_replay_out_must_be_a_directory(tmp_path, capsys, monkeypatch, one_run_campaign):
     """`replay DIR N --out FILE` flew the run, then printed '[Errno 17] File exists'."""
     import safewing.runner

@@ -128,7 +128,7 @@ def _prepare_dir(out: Path, spec: CampaignSpec, source: str, resume: bool) -> st
         first = next(k for k in a if a[k] != b[k])
         return (f"{out}/campaign.json: the campaign stored there differs from {source} ({first} changed); "
                 "--resume needs the same campaign (or use another --out)")
-    return None
+    return RunStore(out).first_problem() if has_runs else None
 
 
 def cmd_campaign(args) -> int:

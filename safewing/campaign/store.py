@@ -11,6 +11,7 @@ import fcntl
 import json
 import math
 import os
+import re
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -91,6 +92,36 @@ def _is_index(x: Any) -> bool:
     return isinstance(x, int) and not isinstance(x, bool) and x >= 0
 
 
+_TEXT_COLUMNS = {"status", "safety", "controller", "plant", "worker", "error"}
+_NUMBER_COLUMNS = {"point", "replicate", "min_margin_m", "rms_error_m", "max_abs_error_m", "qp_fallbacks",
+                   "envelope_events", "boundary_clips", "sim_time_s", "wall_time_s", "run_time_s", "seed", "attempts",
+                   "rms_d_error_after_Tc_mps2", "max_d_error_after_Tc_mps2"}
+_PER_OBSTACLE = re.compile(r"^min_margin_\d+_(m|t_s)$")
+
+
+def _is_number(x: Any) -> bool:
+    """A value a numeric table column holds: a float, or an int within int64 (parquet's integers)."""
+    return isinstance(x, float) or isinstance(x, int) and not isinstance(x, bool) and -2**63 <= x < 2**63
+
+
+def row_problem(row: dict) -> str | None:
+    """'KEY: what is wrong' for a stored row whose result columns are not of their kind (an edited or damaged
+    runs.jsonl: the tables and the report could not be built from it), else None."""
+    for key, v in row.items():
+        if v is None:
+            continue
+        if key in _TEXT_COLUMNS and not isinstance(v, str):
+            return f"{key}: {_clip(v)} is not text (allowed: a string or null)"
+        if (key in _NUMBER_COLUMNS or _PER_OBSTACLE.match(key)) and not _is_number(v):
+            return f"{key}: {_clip(v)} is not a number (allowed: a number or null)"
+    return None
+
+
+def _clip(v: Any) -> str:
+    text = repr(v)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
 class RunStore:
     """Append-only JSON-lines store of finished runs."""
 
@@ -125,6 +156,22 @@ class RunStore:
                     continue
                 if isinstance(row, dict) and _is_index(row.get("run_index")):
                     yield row
+
+    def first_problem(self) -> str | None:
+        """'runs.jsonl: line N: KEY: problem' for the first stored row that the tables cannot hold, else None."""
+        if not self.path.exists():
+            return None
+        with open(self.path, encoding="utf-8", errors="replace") as fh:
+            for n, line in enumerate(fh, start=1):
+                try:
+                    row = json.loads(line)
+                except (ValueError, RecursionError):
+                    continue  # not a row at all: skipped, as rows() does (and --resume runs that run again)
+                problem = row_problem(row) if isinstance(row, dict) and _is_index(row.get("run_index")) else None
+                if problem:
+                    return (f"{self.path}: line {n}: {problem}; the file is damaged: remove that line and --resume "
+                            "runs that run again")
+        return None
 
     def done(self) -> set[int]:
         """Indices of the runs already recorded (whatever their status)."""
