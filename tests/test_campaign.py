@@ -159,6 +159,7 @@ BAD = [
      "random.plant.mass_kg: value -2.0: plant.mass_kg: Input should be greater than 0"),
     ({"grid": {"seed": list(range(11))}, "runs_per_point": 1000}, "has 11000 runs (11 x 1000), more than the limit"),
     ({"frobnicate": 1}, "frobnicate: unknown key"),
+    ({"max_runs": 2_000_000}, "max_runs: Input should be less than or equal to 1000000, got 2000000"),
     # repeated levels fly identical runs (with a seed axis, the same seed twice)
     ({"grid": {"seed": [5, 5, 5]}}, "grid.seed: value 5 is repeated, at [0] and [1]: identical levels fly "
                                     "identical runs (allowed: distinct levels on an axis)"),
