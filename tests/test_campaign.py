@@ -21,7 +21,8 @@ import yaml
 
 from fdm_bridge.seeds import SCENARIO_SEED_MAX, generator_state, jsbsim_seed
 from safewing.campaign.expand import Campaign, drawn_seed
-from safewing.campaign.spec import load_campaign
+from safewing.campaign.paths import with_values
+from safewing.campaign.spec import CampaignError, load_campaign
 from safewing.campaign.store import DirectoryLock, RunStore
 from safewing.campaign.worker import TEST_FAULTS_ENV
 from safewing.cli import main
@@ -133,6 +134,14 @@ def test_distributions_and_labels(tmp_path):
     assert r.scenario["guidance"]["observer"] == "ftdo_ured" and r.shown["guidance.observer"] == "URED"
 
 
+def test_shared_values_leave_the_base_alone():
+    base = {"plant": {"mass_kg": 5.0, "drag": {"k": 1}}, "initial": {"pos_m": [1, 2, 3]}, "other": {"x": [1]}}
+    out = with_values(base, {"initial.pos_m[2]": 9, "plant.drag.k": 2, "sensors.pos_noise_m": 0.1}, shared=True)
+    assert base == {"plant": {"mass_kg": 5.0, "drag": {"k": 1}}, "initial": {"pos_m": [1, 2, 3]}, "other": {"x": [1]}}
+    assert out["initial"]["pos_m"] == [1, 2, 9] and out["plant"]["drag"] == {"k": 2} and out["other"] is base["other"]
+    assert out["sensors"] == {"pos_noise_m": 0.1}
+
+
 # --- bad input: one line, exit 2, nothing run ----------------------------------------------------------
 
 BAD = [
@@ -150,7 +159,18 @@ BAD = [
      "random.plant.mass_kg: value -2.0: plant.mass_kg: Input should be greater than 0"),
     ({"grid": {"seed": list(range(11))}, "runs_per_point": 1000}, "has 11000 runs (11 x 1000), more than the limit"),
     ({"frobnicate": 1}, "frobnicate: unknown key"),
+    ({"max_runs": 2_000_000}, "max_runs: Input should be less than or equal to 1000000, got 2000000"),
+    # repeated levels fly identical runs (with a seed axis, the same seed twice)
+    ({"grid": {"seed": [5, 5, 5]}}, "grid.seed: value 5 is repeated, at [0] and [1]: identical levels fly "
+                                    "identical runs (allowed: distinct levels on an axis)"),
+    ({"grid": {"plant.mass_kg": [5, 4, 5.0]}}, "grid.plant.mass_kg: value 5.0 is repeated, at [0] and [2]"),
+    ({"grid": {"plant.mass_kg": {"scale": [1.0, 0.5, 1.0]}}}, "scale 1.0 (value 5.0) is repeated, at [0] and [2]"),
+    ({"grid": {"guidance.relaxation": [{"M1": 0.8, "M2": 0.8}, {"M2": 0.8, "M1": 0.8}]}},
+     "grid.guidance.relaxation: value {'M2': 0.8, 'M1': 0.8} is repeated, at [0] and [1]"),
     ({"base": "nothere.yaml"}, "base: "),
+    ({"base": "a\0b.yaml"}, "base: the file name 'a\\x00b.yaml' contains a NUL character (allowed: the name of a "
+                            "scenario file, relative to the campaign file, or an inline mapping)"),
+    ({"base": "\ud800.yaml"}, "base: the file name '\\ud800.yaml' has a character no file name can hold (U+D800)"),
 ]
 
 
@@ -163,6 +183,69 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path, capsys, fields, expected):
     assert err.count("\n") == 1 and expected in err and "Traceback" not in err, err
     assert err.startswith(f"safewing: error: {camp}: ")
     assert not out.exists()  # nothing written, nothing run
+
+
+def _one_line(err: str, camp: Path, *words: str) -> str:
+    """The one stderr line of bad input: it names the campaign file and contains every word."""
+    assert err.count("\n") == 1 and "Traceback" not in err, err
+    assert err.startswith(f"safewing: error: {camp}: ") and all(w in err for w in words), err
+    return err
+
+
+# 21 numeric paths of the Case 3 base: 10 levels each is 10**21 grid points, more than a 64-bit index holds
+AXES = ["plant.mass_kg", "plant.drag.k_Ns2pm2", "initial.pos_m[0]", "initial.pos_m[1]", "initial.pos_m[2]",
+        "trajectory.radius_m", "obstacles[0].radius_m", "obstacles[1].radius_m", "guidance.r_s_m",
+        "guidance.u_max[0]", "guidance.u_max[1]", "guidance.u_max[2]", "guidance.ppc.g1", "guidance.ppc.g2",
+        "guidance.cbf.c1", "guidance.cbf.c2", "guidance.cbf.c3", "guidance.ptdo.gamma", "guidance.ptdo.Tc_s",
+        "guidance.ptdo.beta", "guidance.relaxation.M1"]
+
+
+@pytest.mark.parametrize("command", [["validate"], ["campaign", "--check"], ["campaign", "--check", "--yes"]])
+def test_a_grid_past_any_index_is_refused_at_load(tmp_path, capsys, command):
+    """21 axes x 10 levels: np.unravel_index died with 'dimensions are too large' (a traceback)."""
+    camp = write_campaign(tmp_path, grid={p: {"scale": [1 + 0.001 * k for k in range(10)]} for p in AXES})
+    argv = [command[0], str(camp), *(["--out", str(tmp_path / "o")] if command[0] == "campaign" else []),
+            *command[1:]]
+    assert main(argv) == 2
+    _one_line(capsys.readouterr().err, camp, "grid: 1e+21 grid points (21 axes), one run each: too many",
+              "at most 1,000,000 runs")
+    assert not (tmp_path / "o").exists()
+
+
+def test_huge_runs_per_point_is_refused_before_any_directory(tmp_path, capsys):
+    """runs_per_point 1e23 built a list of 1e23 indices (MemoryError, exit 1, campaign.lock left behind)."""
+    camp = write_campaign(tmp_path, runs_per_point=99999999999999999999999)
+    with pytest.raises(CampaignError, match="runs_per_point: 1e\\+23 runs per point: too many"):
+        load_campaign(camp)  # at load (and so before the run below could build anything on the old code)
+    out = tmp_path / "o"
+    assert main(["campaign", str(camp), "--out", str(out), "--yes", "--serial"]) == 2
+    _one_line(capsys.readouterr().err, camp, "runs_per_point:", "at most 1,000,000 runs")
+    assert not out.exists()
+
+
+def test_grid_points_times_runs_per_point_is_bounded(tmp_path, capsys):
+    camp = write_campaign(tmp_path, grid={"seed": [1, 2, 3]}, runs_per_point=500_000)
+    assert main(["validate", str(camp)]) == 2
+    _one_line(capsys.readouterr().err, camp, "grid: 3 grid points (1 axis) x 500,000 runs per point = "
+              "1,500,000 runs: too many (allowed: at most 1,000,000 runs per campaign")
+    camp = write_campaign(tmp_path, grid={"seed": [1, 2]}, runs_per_point=500_000, max_runs=1_000_000)
+    assert main(["campaign", str(camp), "--out", str(tmp_path / "o"), "--check"]) == 0  # at the limit: fine
+
+
+def test_the_values_checked_before_any_run_are_bounded(tmp_path, capsys):
+    """Each grid level is validated alone on the base (about 1 ms each): 125,000 levels took 112 s to
+    validate. At most 5,000 levels and distribution values in all, refused at load before any is validated."""
+    masses = [round(1 + k / 1000, 3) for k in range(5001)]
+    camp = write_campaign(tmp_path, grid={"plant.mass_kg": masses})
+    assert main(["validate", str(camp)]) == 2
+    _one_line(capsys.readouterr().err, camp, "grid.plant.mass_kg: 5,001 levels: too many (allowed: at most "
+              "5,000 grid levels and distribution values per campaign")
+    camp = write_campaign(tmp_path, grid={"plant.mass_kg": masses[:3000]}, random={
+        "initial.pos_m[2]": {"dist": "choice", "values": list(range(5, 2006))}})
+    assert main(["campaign", str(camp), "--out", str(tmp_path / "o"), "--check"]) == 2
+    _one_line(capsys.readouterr().err, camp, "random.initial.pos_m[2]: 2,001 values to check, 5,001 with the axes "
+              "before it: too many")
+    assert not (tmp_path / "o").exists()
 
 
 def test_size_limit_yields_to_yes(tmp_path, capsys):
@@ -192,6 +275,21 @@ def test_time_limit_must_be_a_finite_positive_number(tmp_path, capsys, value):
     assert main(["campaign", str(camp), "--out", str(out), "--serial", "--time-limit", value]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and err.startswith("safewing: error: --time-limit: must be a finite number"), err
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("workers", ["0", "257", "100000"])
+def test_workers_must_be_a_sane_number(tmp_path, capsys, monkeypatch, workers):
+    """--workers went straight to LocalCluster(n_workers=...): 100000 worker processes."""
+    import safewing.campaign.executor
+
+    monkeypatch.setattr(safewing.campaign.executor, "make_executor", lambda *a, **k: pytest.fail("started"))
+    camp = write_campaign(tmp_path, grid={"seed": [1, 2]})
+    out = tmp_path / "o"
+    assert main(["campaign", str(camp), "--out", str(out), "--workers", workers]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith(f"safewing: error: --workers: {workers} local worker processes "
+                                                   "is out of range (allowed: 1 .. 256; this machine has "), err
     assert not out.exists()
 
 
@@ -421,6 +519,101 @@ def test_replay_is_exact(tmp_path, capsys):
     assert (tmp_path / "r3" / "timeseries.csv").is_file() and (tmp_path / "r3" / "flight.acmi").is_file()
     assert main(["replay", str(out), "99"]) == 2
     assert "run index 99 out of range" in capsys.readouterr().err
+
+
+@pytest.fixture(scope="module")
+def one_run_campaign(tmp_path_factory) -> Path:
+    tmp = tmp_path_factory.mktemp("one_run")
+    camp = write_campaign(tmp, grid={"seed": [1]})
+    assert main(["campaign", str(camp), "--out", str(tmp / "o"), "--serial"]) == 0
+    return tmp / "o"
+
+
+DAMAGED_ROWS = {  # what runs.jsonl holds instead of run 0's row -> what the replay says about it
+    "margin_text": ('{"run_index":0,"status":"ok","min_margin_m":"x"}', "holds min_margin_m x, not a number"),
+    "margin_list": ('{"run_index":0,"status":"ok","min_margin_m":[1]}', "holds min_margin_m [1], not a number"),
+    "margin_bool": ('{"run_index":0,"status":"ok","min_margin_m":true}', "holds min_margin_m True, not a number"),
+    "margin_huge": ('{"run_index":0,"status":"ok","min_margin_m":1' + "0" * 400 + "}", "not a number"),
+    "status_list": ('{"run_index":0,"status":["ok"],"min_margin_m":1.0}', "recorded status ['ok'] for this run"),
+    "status_newline": ('{"run_index":0,"status":"o\\nk"}', "recorded status 'o\\nk' for this run"),
+    "index_text": ('{"run_index":"0","status":"ok","min_margin_m":"x"}', None),  # not a row: skipped
+    "index_digits": ('{"run_index":1' + "0" * 5000 + "}", None),
+    "nested": ("[" * 100_000, None),
+    "not_utf8": (b"\xff\xfe{".decode("latin-1"), None),
+}
+
+
+@pytest.mark.parametrize("damage", sorted(DAMAGED_ROWS))
+def test_replay_of_a_damaged_row_is_a_note(tmp_path, capsys, one_run_campaign, damage):
+    """A row the replay cannot compare with (runs.jsonl edited or damaged) made it die with a TypeError
+    traceback (exit 1) after the flight; the replay itself is fine, so a one-line note and exit 0."""
+    import shutil
+
+    d = tmp_path / "o"
+    shutil.copytree(one_run_campaign, d)
+    line, note = DAMAGED_ROWS[damage]
+    (d / "runs.jsonl").write_bytes(line.encode("latin-1" if damage == "not_utf8" else "utf-8") + b"\n")
+    capsys.readouterr()
+    assert main(["replay", str(d), "0", "--out", str(tmp_path / "r"), "--no-figures"]) == 0
+    cap = capsys.readouterr()
+    assert cap.err == "" and (tmp_path / "r" / "summary.json").is_file(), cap.err
+    lines = cap.out.splitlines()
+    assert lines[0].startswith("run 0 (seed=1; seed 1): status ok"), cap.out
+    assert lines[1:] == ([] if note is None else [lines[1]]) and (note is None or note in lines[1]), cap.out
+
+
+@pytest.mark.parametrize("damage", ["margin_text", "margin_list", "margin_huge", "status_list"])
+def test_resume_on_a_damaged_row_is_one_line(tmp_path, capsys, one_run_campaign, damage):
+    """The tables could not hold such a row: --resume died in pyarrow (a traceback) after the runs."""
+    import shutil
+
+    d = tmp_path / "o"
+    shutil.copytree(one_run_campaign, d)
+    before = (d / "runs.parquet").read_bytes()
+    (d / "runs.jsonl").write_text(DAMAGED_ROWS[damage][0] + "\n")
+    camp = write_campaign(tmp_path, grid={"seed": [1]})
+    assert main(["campaign", str(camp), "--out", str(d), "--serial", "--resume"]) == 2
+    err = capsys.readouterr().err
+    key = "status" if damage == "status_list" else "min_margin_m"
+    assert err.count("\n") == 1 and err.startswith(f"safewing: error: {d / 'runs.jsonl'}: line 1: {key}: "), err
+    assert "remove that line and --resume runs that run again" in err
+    assert (d / "runs.parquet").read_bytes() == before
+
+
+def test_replay_out_must_be_a_directory(tmp_path, capsys, monkeypatch, one_run_campaign):
+    """`replay DIR N --out FILE` flew the run, then printed '[Errno 17] File exists'."""
+    import safewing.runner
+
+    monkeypatch.setattr(safewing.runner, "run_scenario", lambda *a, **k: pytest.fail("flew before checking --out"))
+    f = tmp_path / "f"
+    f.write_text("x")
+    for out in (f, f / "sub"):
+        assert main(["replay", str(one_run_campaign), "0", "--out", str(out)]) == 2
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and err.startswith(f"safewing: error: {out}: --out: ") and "Traceback" not in err
+        assert "not a directory" in err, err
+    assert f.read_text() == "x"
+    # the same words as `safewing run --out FILE`
+    assert main(["run", str(CASE3), "--out", str(f)]) == 2
+    assert capsys.readouterr().err == f"safewing: error: {f}: --out: exists and is not a directory; give a directory " \
+        "(created if missing)\n"
+    assert main(["replay", str(one_run_campaign), "0", "--out", str(f)]) == 2
+    assert capsys.readouterr().err == f"safewing: error: {f}: --out: exists and is not a directory; give a directory " \
+        "(created if missing)\n"
+
+
+def test_replay_of_a_plant_that_cannot_start_is_one_line(tmp_path, capsys, monkeypatch, one_run_campaign):
+    """As `safewing run`: a start the plant refuses (no trim there) is bad input, not a traceback."""
+    import safewing.runner
+    from safewing.build import PlantStartError
+
+    def refuse(*a, **k):
+        raise PlantStartError("the airframe cannot start there: no trim")
+
+    monkeypatch.setattr(safewing.runner, "run_scenario", refuse)
+    assert main(["replay", str(one_run_campaign), "0", "--out", str(tmp_path / "r")]) == 2
+    assert capsys.readouterr().err == (f"safewing: error: {one_run_campaign} run 0: initial: the airframe cannot "
+                                       "start there: no trim\n")
 
 
 def test_shipped_campaigns_check(capsys):

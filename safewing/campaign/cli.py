@@ -20,12 +20,15 @@ from safewing.campaign.spec import (
     CampaignError,
     CampaignSpec,
     _format_error,
+    check_size,
     expansion_identity,
     frozen_json,
     load_campaign,
 )
 from safewing.campaign.store import FROZEN, DirectoryLock, RunStore, frame, read_frozen, write_frozen, write_tables
 from safewing.campaign.worker import MAX_TIME_LIMIT_S
+
+MAX_WORKERS = 256  # local worker processes (each a Python process with numpy, Dask and the plant models loaded)
 
 
 class CoordinatorError(Exception):
@@ -42,7 +45,8 @@ def register(sub) -> None:
                                    "DIR/report.md with figures. See docs/campaigns.md.")
     c.add_argument("campaign", help="campaign YAML file (see scenarios/campaigns/)")
     c.add_argument("--out", required=True, metavar="DIR", help="campaign directory (created if missing)")
-    c.add_argument("--workers", type=int, metavar="N", help="local worker processes (default: the CPU count)")
+    c.add_argument("--workers", type=int, metavar="N", help="local worker processes (default: the CPU count; at most "
+                   f"{MAX_WORKERS})")
     c.add_argument("--scheduler", metavar="ADDRESS", help="submit to an existing Dask scheduler, e.g. tcp://host:8786")
     c.add_argument("--serial", action="store_true", help="run in this process, one run after another (no cluster)")
     c.add_argument("--resume", action="store_true", help="continue the campaign already in DIR: skip finished runs")
@@ -72,8 +76,10 @@ def _say(msg: str) -> None:
 
 
 def _positive(args) -> str | None:
-    if args.workers is not None and args.workers < 1:
-        return f"--workers: must be >= 1, got {args.workers}"
+    if args.workers is not None and not 1 <= args.workers <= MAX_WORKERS:
+        return (f"--workers: {args.workers} local worker processes is out of range (allowed: 1 .. {MAX_WORKERS}; "
+                "this machine has "
+                f"{os.cpu_count() or 'an unknown number of'} CPUs, the default is one worker per CPU)")
     if args.time_limit is not None and _time_limit_problem(args.time_limit):
         return f"--time-limit: {_time_limit_problem(args.time_limit)}"
     if args.serial and args.scheduler:
@@ -87,10 +93,13 @@ def stored_spec(directory: Path) -> CampaignSpec | None:
     frozen = read_frozen(directory)
     if frozen is None:
         return None
+    source = str(Path(directory) / FROZEN)
     try:
-        return CampaignSpec.model_validate(frozen)
+        spec = CampaignSpec.model_validate(frozen)
     except ValidationError as exc:
-        raise CampaignError(_format_error(str(Path(directory) / FROZEN), exc)) from None
+        raise CampaignError(_format_error(source, exc)) from None
+    check_size(spec, source)
+    return spec
 
 
 def _time_limit_problem(x: float) -> str | None:
@@ -119,7 +128,7 @@ def _prepare_dir(out: Path, spec: CampaignSpec, source: str, resume: bool) -> st
         first = next(k for k in a if a[k] != b[k])
         return (f"{out}/campaign.json: the campaign stored there differs from {source} ({first} changed); "
                 "--resume needs the same campaign (or use another --out)")
-    return None
+    return RunStore(out).first_problem() if has_runs else None
 
 
 def cmd_campaign(args) -> int:
@@ -240,6 +249,8 @@ def _execute(executor, campaign: Campaign, store: RunStore, todo: list[int], don
 
 def cmd_replay(args) -> int:
     """Fly one stored run again, exactly, with every output file."""
+    from safewing.build import PlantStartError
+    from safewing.cli import output_dir_problem  # the check of `safewing run --out`, same words
     from safewing.output import collision_note
     from safewing.runner import run_scenario
     from safewing.scenario import ScenarioError, validate_scenario
@@ -255,18 +266,63 @@ def cmd_replay(args) -> int:
     except (CampaignError, ScenarioError) as exc:
         return _err(str(exc))
     out = Path(args.out) if args.out else d / "replay" / f"run_{args.run_index}"
-    res, summary = run_scenario(sc, out, figures=not args.no_figures, acmi=True)
-    stored = next((r for r in RunStore(d).rows() if r.get("run_index") == args.run_index), None)
+    problem = output_dir_problem(out)
+    if problem:
+        return _err(problem)
+    try:
+        res, summary = run_scenario(sc, out, figures=not args.no_figures, acmi=True)
+    except PlantStartError as exc:  # as `safewing run`: no trim at the initial state is bad input, not a crash
+        return _err(f"{d} run {args.run_index}: initial: {exc}")
     mm = ", ".join("n/a" if m is None else f"{m:.3f} m" for m in summary["min_margin"]) or "no obstacles"
     _say(f"run {args.run_index} ({', '.join(f'{k}={v!r}' for k, v in rs.params.items()) or 'base'}; seed "
          f"{rs.seed}): status {summary['status']}{collision_note(summary)} | min margin {mm} -> {out}")
-    if stored is not None and stored.get("status") == summary["status"] and stored.get("min_margin_m") is not None:
-        same = abs(stored["min_margin_m"] - min(m for m in summary["min_margin"] if m is not None)) < 1e-9
-        _say("matches the campaign's row" if same else "note: differs from the campaign's row "
-             f"(stored min margin {stored['min_margin_m']:.6g} m)")
-    elif stored is not None:
-        _say(f"note: the campaign recorded status {stored.get('status')} for this run")
+    note = row_note(_stored_row(d, args.run_index), summary)
+    if note:
+        _say(note)
     if res.status.value == "internal_error":
         print(f"safewing: internal error during the run (outputs written): {res.detail}", file=sys.stderr)
         return 1
     return 0
+
+
+def _stored_row(d: Path, index: int) -> dict | None:
+    """The campaign's row of run `index` (the last one stored, as in the tables), None if there is none."""
+    rows = [r for r in RunStore(d).rows() if r["run_index"] == index]
+    return rows[-1] if rows else None
+
+
+def _as_float(x: object) -> float | None:
+    """A stored number as a float; None for anything else (text, true/false, a list, an int past a float)."""
+    if not isinstance(x, (int, float)) or isinstance(x, bool):
+        return None
+    try:
+        return float(x)
+    except OverflowError:
+        return None
+
+
+def _clip(x: object) -> str:
+    """A stored value for a one-line note: plain text as it is, anything else (or text with a line break) as
+    its repr, at most 60 characters."""
+    text = x if isinstance(x, str) and x.isprintable() else repr(x)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def row_note(stored: dict | None, summary: dict) -> str | None:
+    """How the replay compares with the campaign's row: a match, a difference, or a row that cannot be compared
+    (a damaged runs.jsonl: the replay itself stands). None when the campaign stored no row for the run."""
+    if stored is None:
+        return None
+    if stored.get("status") != summary["status"]:
+        return f"note: the campaign recorded status {_clip(stored.get('status'))} for this run"
+    raw = stored.get("min_margin_m")
+    kept = _as_float(raw)
+    margins = [m for m in summary["min_margin"] if m is not None]
+    flown = min(margins) if margins else None
+    if raw is not None and kept is None:
+        return (f"note: the campaign's row holds min_margin_m {_clip(raw)}, not a number: it cannot be compared "
+                "with the replay (runs.jsonl damaged?)")
+    if kept is None and flown is None or kept is not None and flown is not None and abs(kept - flown) < 1e-9:
+        return "matches the campaign's row"
+    shown = "none" if kept is None else f"{kept:.6g} m"
+    return f"note: differs from the campaign's row (stored min margin {shown})"

@@ -8,12 +8,14 @@ directory holds everything needed to re-expand any run exactly, whatever happens
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import Annotated, Any, Literal, Union
 
 from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, ValidationError, model_validator
 
 from safewing import yaml_input
+from safewing.campaign.limits import MAX_CAMPAIGN_RUNS, size_problem
 from safewing.campaign.paths import PathError, get_path, parse_path
 from safewing.pydantic_errors import format_validation_error
 from safewing.quantities import Int, Real
@@ -184,7 +186,7 @@ class CampaignSpec(Strict):
     samples: Annotated[Int, Field(ge=1)] | None = None
     common_seeds: bool = False
     time_limit_s: Annotated[Real, Field(gt=0, le=MAX_TIME_LIMIT_S)] = DEFAULT_TIME_LIMIT_S
-    max_runs: Annotated[Int, Field(ge=1)] = DEFAULT_MAX_RUNS
+    max_runs: Annotated[Int, Field(ge=1, le=MAX_CAMPAIGN_RUNS)] = DEFAULT_MAX_RUNS
     worst: Annotated[Int, Field(ge=0)] = 10
 
     @model_validator(mode="after")
@@ -226,6 +228,13 @@ def _grid_axis(source: str, path: str, raw: Any) -> GridAxis:
     return axis
 
 
+def check_size(spec: CampaignSpec, source: str) -> None:
+    """The campaign's run count and the values checked before any run within their limits (limits.py)."""
+    problem = size_problem(spec)
+    if problem:
+        raise CampaignError(f"{source}: {problem}")
+
+
 def _scaled(base_value: Any, factor: float) -> Any:
     """factor x the base value (a number, or each number of a list)."""
     if isinstance(base_value, bool):
@@ -236,6 +245,33 @@ def _scaled(base_value: Any, factor: float) -> Any:
                                             for x in base_value):
         return [float(x) * factor for x in base_value]
     raise PathError(f"scale needs a number (or list of numbers) at this path, the base has {base_value!r}")
+
+
+def _level_key(v: Any) -> Any:
+    """A hashable stand-in for a level: equal for levels that fly the same run (5 and 5.0; mappings in any key
+    order), different for levels that do not (5 and '5', 1 and true)."""
+    if isinstance(v, (bool, str)) or v is None:
+        return (type(v).__name__, v)
+    if isinstance(v, (int, float)):
+        return ("number", v)
+    if isinstance(v, list):
+        return ("list", tuple(_level_key(x) for x in v))
+    if isinstance(v, dict):
+        return ("mapping", frozenset((k, _level_key(x)) for k, x in v.items()))
+    return ("other", repr(v))
+
+
+def _refuse_repeats(where: str, values: list[Any], scale: list[float] | None) -> None:
+    """CampaignError for the first level that repeats an earlier one: identical runs, and with common seeds or
+    a `seed` axis the same seed (the same turbulence and noise) twice."""
+    first: dict[Any, int] = {}
+    for j, v in enumerate(values):
+        i = first.setdefault(_level_key(v), j)
+        if i != j:
+            shown = repr(v) if len(repr(v)) <= 80 else repr(v)[:77] + "..."
+            what = f"scale {scale[j]!r} (value {shown})" if scale is not None else f"value {shown}"
+            raise CampaignError(f"{where}: {what} is repeated, at [{i}] and [{j}]: identical levels fly identical "
+                                "runs (allowed: distinct levels on an axis)")
 
 
 def freeze(spec: CampaignSpec, source: str, base: dict) -> CampaignSpec:
@@ -251,6 +287,7 @@ def freeze(spec: CampaignSpec, source: str, base: dict) -> CampaignSpec:
                 values = [_scaled(get_path(merged, path), f) for f in axis.scale]
         except PathError as exc:
             raise CampaignError(f"{source}: grid.{path}: {exc}") from None
+        _refuse_repeats(f"{source}: grid.{path}", values, axis.scale)
         grid[path] = GridAxis(values=values, scale=axis.scale, labels=axis.labels).model_dump()
     for path in spec.random:
         try:
@@ -276,6 +313,19 @@ def load_campaign(path: str | Path) -> CampaignSpec:
     return parse_campaign(text, source, Path(path).parent)
 
 
+def _file_name_problem(name: str) -> str | None:
+    """Why `name` cannot name a file at all (os.stat raises ValueError or UnicodeEncodeError, not OSError,
+    for these), or None."""
+    shown = repr(name) if len(name) <= 80 else repr(name[:77]) + "..."
+    if "\0" in name:
+        return f"the file name {shown} contains a NUL character"
+    try:
+        os.fsencode(name)
+    except UnicodeEncodeError as exc:
+        return f"the file name {shown} has a character no file name can hold (U+{ord(name[exc.start]):04X})"
+    return None
+
+
 def parse_campaign(text: str, source: str, root: Path) -> CampaignSpec:
     """Campaign YAML text -> frozen CampaignSpec; `root` is where a relative `base` path starts."""
     try:
@@ -297,7 +347,12 @@ def parse_campaign(text: str, source: str, root: Path) -> CampaignSpec:
         spec = CampaignSpec.model_validate(data)
     except ValidationError as exc:
         raise CampaignError(_format_error(source, exc)) from None
+    check_size(spec, source)
     if isinstance(spec.base, str):
+        problem = _file_name_problem(spec.base)
+        if problem:
+            raise CampaignError(f"{source}: base: {problem} (allowed: the name of a scenario file, relative to "
+                                "the campaign file, or an inline mapping)")
         try:
             base = load_scenario_dict(root / spec.base)
         except ScenarioError as exc:
