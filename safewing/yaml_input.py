@@ -28,6 +28,10 @@ MAX_DEPTH = 50
 # Nodes that aliases may add in all (each alias counts the whole subtree it repeats). Reusing a gain block or
 # an obstacle a few times costs tens of nodes; a billion-laughs bomb hits the limit after a few aliases.
 MAX_ALIAS_NODES = 10_000
+# Values (nodes) in one file. The largest shipped file holds a few hundred; a campaign may check 5000 values
+# (safewing/campaign/limits.py) and a scenario 100 obstacles. A file of small values near the size cap holds
+# 100 000 or more, and PyYAML's pure-Python parser takes seconds on it: the count stops it early.
+MAX_NODES = 20_000
 
 
 class InputError(ValueError):
@@ -52,8 +56,8 @@ def read_text(path: str | Path) -> str:
         raise FileMissing("file not found") from None
     except OSError as exc:
         raise InputError(f"cannot read: {exc.strerror or exc}") from None
-    except ValueError:  # a NUL byte in the name
-        raise InputError("the file name holds a NUL byte, which no file name can") from None
+    except (ValueError, UnicodeEncodeError):  # a NUL byte, or a lone surrogate the file system cannot encode
+        raise InputError("the file name holds a NUL byte or a character no file name can hold") from None
     if stat.S_ISDIR(st.st_mode):
         raise InputError("is a directory, not a YAML file")
     if stat.S_ISFIFO(st.st_mode):
@@ -102,6 +106,7 @@ class BoundedLoader(yaml.SafeLoader):
     def __init__(self, stream):
         super().__init__(stream)
         self._depth = 0
+        self._nodes = 0
         self._alias_nodes = 0
         self._open_anchors: set[str] = set()
         self._shape: dict[int, tuple[int, int]] = {}  # id(node) -> (expanded size, expanded height)
@@ -112,6 +117,10 @@ class BoundedLoader(yaml.SafeLoader):
             return self._alias(event, super().compose_node(parent, index))
         if self._depth >= MAX_DEPTH:
             raise ComposerError(None, None, f"nested deeper than {MAX_DEPTH} levels", event.start_mark)
+        self._nodes += 1
+        if self._nodes > MAX_NODES:
+            raise ComposerError(None, None, f"more than {MAX_NODES:,} values in one file, the limit for scenario "
+                                "and campaign files", event.start_mark)
         anchor = getattr(event, "anchor", None)
         if anchor is not None:
             self._open_anchors.add(anchor)

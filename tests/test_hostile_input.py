@@ -502,3 +502,12 @@ def test_a_directory_where_an_output_file_goes_is_refused_before_the_run(tmp_pat
     (out / "timeseries.csv").mkdir(parents=True)
     assert main(["run", str(PAPER / "case1.yaml"), "--out", str(out)]) == 2
     assert "directory named timeseries.csv" in _one_line(capsys.readouterr().err)
+
+
+def test_a_file_of_very_many_small_values_is_stopped_while_parsing(tmp_path, capsys):
+    """125 000 one-character list items fit in the size cap but took PyYAML minutes through validation."""
+    from safewing.yaml_input import MAX_NODES
+
+    text = "name: c\nbase: x.yaml\nseed: 1\ngrid:\n  plant.mass_kg: [" + ",".join(["1"] * (MAX_NODES + 10)) + "]\n"
+    _validate_fails(tmp_path, capsys, _write(tmp_path, text), f"more than {MAX_NODES:,} values in one file")
+    assert load_scenario(_write(tmp_path, _good_text(), "ok.yaml")).name  # a shipped-size file is far below it

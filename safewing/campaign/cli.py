@@ -67,7 +67,9 @@ def register(sub) -> None:
 
 
 def _err(msg: str) -> int:
-    print(f"safewing: error: {msg}", file=sys.stderr)
+    from safewing.cli import error_line
+
+    print(error_line(msg), file=sys.stderr)
     return 2
 
 
