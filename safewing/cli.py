@@ -8,11 +8,11 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import sys
 from pathlib import Path
 
 from safewing.build import PlantStartError
+from safewing.console import error_line, output_dir_problem  # noqa: F401  (output_dir_problem re-exported)
 from safewing.scenario import ScenarioError, load_scenario, looks_like_campaign, read_mapping
 
 
@@ -61,40 +61,9 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
-def error_line(msg: str) -> str:
-    """'safewing: error: MSG' as one printable line: a newline, an escape sequence or any other control
-    character that a file's keys or names carried into the message is shown escaped (\\n, \\x1b)."""
-    return "safewing: error: " + "".join(c if c.isprintable() else repr(c)[1:-1] for c in msg)
-
-
 def _bad_input(msg: str) -> int:
     print(error_line(msg), file=sys.stderr)
     return 2
-
-
-def output_dir_problem(out: Path) -> str | None:
-    """Why `out` cannot become an output directory (checked before a run, so that nothing is simulated in
-    vain), or None. Nothing is created here: a run that fails on bad input leaves nothing behind."""
-    if out.exists():
-        if not out.is_dir():
-            return f"{out}: --out: exists and is not a directory; give a directory (created if missing)"
-        if not os.access(out, os.W_OK | os.X_OK):
-            return f"{out}: --out: the directory is not writable"
-        from safewing.report.files import COMPARE_FIGURE_FILES, COMPARE_TABLE, RUN_DATA_FILES, RUN_FIGURE_FILES
-
-        for name in (*RUN_DATA_FILES, *RUN_FIGURE_FILES, COMPARE_TABLE, *COMPARE_FIGURE_FILES):
-            if (out / name).is_dir():  # an earlier run's file is replaced, a directory in its place cannot be
-                return (f"{out}: --out: holds a directory named {name}, where the output file {name} goes; "
-                        "move it, or give another directory")
-        return None
-    parent = out.parent
-    while not parent.exists() and parent != parent.parent:
-        parent = parent.parent
-    if not parent.is_dir():
-        return f"{out}: --out: cannot create the directory: {parent} is not a directory"
-    if not os.access(parent, os.W_OK | os.X_OK):
-        return f"{out}: --out: cannot create the directory: {parent} is not writable"
-    return None
 
 
 def cmd_run(args) -> int:

@@ -27,6 +27,7 @@ from safewing.campaign.spec import (
 )
 from safewing.campaign.store import FROZEN, DirectoryLock, RunStore, frame, read_frozen, write_frozen, write_tables
 from safewing.campaign.worker import MAX_TIME_LIMIT_S
+from safewing.console import error_line, output_dir_problem
 
 MAX_WORKERS = 256  # local worker processes (each a Python process with numpy, Dask and the plant models loaded)
 
@@ -67,8 +68,6 @@ def register(sub) -> None:
 
 
 def _err(msg: str) -> int:
-    from safewing.cli import error_line
-
     print(error_line(msg), file=sys.stderr)
     return 2
 
@@ -252,7 +251,6 @@ def _execute(executor, campaign: Campaign, store: RunStore, todo: list[int], don
 def cmd_replay(args) -> int:
     """Fly one stored run again, exactly, with every output file."""
     from safewing.build import PlantStartError
-    from safewing.cli import output_dir_problem  # the check of `safewing run --out`, same words
     from safewing.output import collision_note
     from safewing.runner import run_scenario
     from safewing.scenario import ScenarioError, validate_scenario

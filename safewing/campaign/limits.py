@@ -7,10 +7,10 @@ scenario is read or any level is validated, with Python ints (a product of many 
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
-if TYPE_CHECKING:
-    from safewing.campaign.spec import CampaignSpec
+# the functions below take a safewing.campaign.spec.CampaignSpec; spec imports this module, so the type is
+# named in the docstrings only (no import cycle, not even a type-checking one)
 
 MAX_CAMPAIGN_RUNS = 1_000_000  # grid points x runs_per_point of any campaign, --yes or not (the store, the
 # tables and the Dask scheduler's per-key state of a million runs are still workable; past that, split it)
@@ -38,7 +38,7 @@ def big(n: int) -> str:
     return f"{float(n):.2g}" if n < 10**300 else f"about 10^{int(math.log10(n))}"
 
 
-def runs_problem(spec: CampaignSpec) -> str | None:
+def runs_problem(spec: Any) -> str | None:
     """'KEY: problem' when grid points x runs per point exceeds MAX_CAMPAIGN_RUNS, else None."""
     limit = f"allowed: at most {MAX_CAMPAIGN_RUNS:,} runs per campaign, --yes or not; split it into campaigns"
     if spec.replicates > MAX_CAMPAIGN_RUNS:
@@ -53,7 +53,7 @@ def runs_problem(spec: CampaignSpec) -> str | None:
     return f"grid: {big(points)} grid points ({axes}){each}: too many ({limit})"
 
 
-def checked_values_problem(spec: CampaignSpec) -> str | None:
+def checked_values_problem(spec: Any) -> str | None:
     """'KEY: problem' naming the axis (or distribution) where the values validated before any run pass
     MAX_CHECKED_VALUES, else None."""
     counts = [(f"grid.{p}", level_count(a), "levels") for p, a in spec.grid.items()]
@@ -69,6 +69,6 @@ def checked_values_problem(spec: CampaignSpec) -> str | None:
     return None
 
 
-def size_problem(spec: CampaignSpec) -> str | None:
+def size_problem(spec: Any) -> str | None:
     """The first of runs_problem and checked_values_problem."""
     return runs_problem(spec) or checked_values_problem(spec)
