@@ -13,6 +13,13 @@ def error_line(msg: str) -> str:
     return "safewing: error: " + "".join(c if c.isprintable() else repr(c)[1:-1] for c in msg)
 
 
+def clip(value: object, limit: int = 60, plain_text: bool = False) -> str:
+    """A value for a one-line message: its repr (or, with plain_text, printable text as it is), cut to `limit`
+    characters with '...' (a damaged file can hold values of any length)."""
+    text = value if plain_text and isinstance(value, str) and value.isprintable() else repr(value)
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
 def output_dir_problem(out: Path) -> str | None:
     """Why `out` cannot become an output directory (checked before a run, so that nothing is simulated in
     vain), or None. Nothing is created here: a run that fails on bad input leaves nothing behind."""

@@ -6,7 +6,6 @@ one-line error reports naming file, key, problem and what is allowed.
 from __future__ import annotations
 
 import math
-import os
 from pathlib import Path
 
 from pydantic import ValidationError
@@ -94,14 +93,10 @@ def _resolve_extends(path: str, data: dict, seen: tuple[str, ...]) -> dict:
         return data
     if not isinstance(parent, str) or not parent:
         raise ScenarioError(f"{path}: extends: expected a file name, got {parent!r}")
+    problem = yaml_input.file_name_problem(parent)
+    if problem:
+        raise ScenarioError(f"{path}: extends: {problem}")
     ppath = Path(path).parent / parent
-    try:
-        os.fsencode(ppath)
-        if "\0" in parent:
-            raise ValueError
-    except (ValueError, UnicodeEncodeError):
-        raise ScenarioError(f"{path}: extends: {parent!r} holds a NUL byte or a character no file name can "
-                            "hold") from None
     if str(ppath.resolve()) in seen:
         raise ScenarioError(f"{path}: extends: circular reference through {ppath}")
     if len(seen) > MAX_EXTENDS_CHAIN:

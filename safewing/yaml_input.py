@@ -9,6 +9,7 @@ the file name (the caller knows under which name and key it read the file).
 from __future__ import annotations
 
 import math
+import os
 import stat
 from pathlib import Path
 from typing import Any
@@ -17,6 +18,8 @@ import yaml
 from yaml.composer import ComposerError
 from yaml.constructor import ConstructorError
 from yaml.nodes import MappingNode, ScalarNode, SequenceNode
+
+from safewing.console import clip
 
 # The largest shipped scenario or campaign is 2.5 kB. PyYAML's pure-Python loader (needed for the checks
 # below) takes 5 s per MB or more (a 50 MB file took over 4 minutes): 256 KiB is 100 times the largest
@@ -46,18 +49,31 @@ def _size(n: int) -> str:
     return f"{n / 2**20:.3g} MiB" if n >= 2**20 else f"{n / 2**10:.3g} KiB"
 
 
+def file_name_problem(name: str) -> str | None:
+    """Why `name` cannot name a file at all, or None: a NUL character, or a character the file system's encoding
+    cannot hold (os.stat raises ValueError or UnicodeEncodeError for these, not OSError)."""
+    if "\0" in name:
+        return f"the file name {clip(name, 80)} contains a NUL character"
+    try:
+        os.fsencode(name)
+    except UnicodeEncodeError as exc:
+        return f"the file name {clip(name, 80)} has a character no file name can hold (U+{ord(name[exc.start]):04X})"
+    return None
+
+
 def read_text(path: str | Path) -> str:
     """The file's text: a regular file of at most MAX_FILE_BYTES, in UTF-8. Not a named pipe: a file is read more
     than once (`validate` looks for a campaign first, `extends` resolves), and a pipe nobody writes to blocks."""
     p = Path(path)
+    problem = file_name_problem(str(path))
+    if problem:
+        raise InputError(problem)
     try:
         st = p.stat()
     except FileNotFoundError:
         raise FileMissing("file not found") from None
     except OSError as exc:
         raise InputError(f"cannot read: {exc.strerror or exc}") from None
-    except (ValueError, UnicodeEncodeError):  # a NUL byte, or a lone surrogate the file system cannot encode
-        raise InputError("the file name holds a NUL byte or a character no file name can hold") from None
     if stat.S_ISDIR(st.st_mode):
         raise InputError("is a directory, not a YAML file")
     if stat.S_ISFIFO(st.st_mode):

@@ -410,7 +410,7 @@ def test_a_jsbsim_start_below_the_altitude_floor_is_refused_at_load(tmp_path, ca
 # --- found by an audit: each was a traceback, a hang or a silently empty run ------------------------------
 
 def test_nul_in_an_extends_name_is_one_line(tmp_path, capsys):
-    _validate_fails(tmp_path, capsys, _write(tmp_path, 'extends: "a\\0b.yaml"\n'), "extends:", "NUL byte")
+    _validate_fails(tmp_path, capsys, _write(tmp_path, 'extends: "a\\0b.yaml"\n'), "extends:", "NUL character")
 
 
 def test_a_named_pipe_is_refused_not_waited_on(tmp_path, capsys):

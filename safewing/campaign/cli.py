@@ -27,7 +27,7 @@ from safewing.campaign.spec import (
 )
 from safewing.campaign.store import FROZEN, DirectoryLock, RunStore, frame, read_frozen, write_frozen, write_tables
 from safewing.campaign.worker import MAX_TIME_LIMIT_S
-from safewing.console import error_line, output_dir_problem
+from safewing.console import clip, error_line, output_dir_problem
 
 MAX_WORKERS = 256  # local worker processes (each a Python process with numpy, Dask and the plant models loaded)
 
@@ -301,27 +301,20 @@ def _as_float(x: object) -> float | None:
         return None
 
 
-def _clip(x: object) -> str:
-    """A stored value for a one-line note: plain text as it is, anything else (or text with a line break) as
-    its repr, at most 60 characters."""
-    text = x if isinstance(x, str) and x.isprintable() else repr(x)
-    return text if len(text) <= 60 else text[:57] + "..."
-
-
 def row_note(stored: dict | None, summary: dict) -> str | None:
     """How the replay compares with the campaign's row: a match, a difference, or a row that cannot be compared
     (a damaged runs.jsonl: the replay itself stands). None when the campaign stored no row for the run."""
     if stored is None:
         return None
     if stored.get("status") != summary["status"]:
-        return f"note: the campaign recorded status {_clip(stored.get('status'))} for this run"
+        return f"note: the campaign recorded status {clip(stored.get('status'), plain_text=True)} for this run"
     raw = stored.get("min_margin_m")
     kept = _as_float(raw)
     margins = [m for m in summary["min_margin"] if m is not None]
     flown = min(margins) if margins else None
     if raw is not None and kept is None:
-        return (f"note: the campaign's row holds min_margin_m {_clip(raw)}, not a number: it cannot be compared "
-                "with the replay (runs.jsonl damaged?)")
+        return (f"note: the campaign's row holds min_margin_m {clip(raw, plain_text=True)}, not a number: it cannot "
+                "be compared with the replay (runs.jsonl damaged?)")
     if kept is None and flown is None or kept is not None and flown is not None and abs(kept - flown) < 1e-9:
         return "matches the campaign's row"
     shown = "none" if kept is None else f"{kept:.6g} m"

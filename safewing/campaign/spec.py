@@ -8,7 +8,6 @@ directory holds everything needed to re-expand any run exactly, whatever happens
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 from typing import Annotated, Any, Literal, Union
 
@@ -17,6 +16,7 @@ from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, Validatio
 from safewing import yaml_input
 from safewing.campaign.limits import MAX_CAMPAIGN_RUNS, size_problem
 from safewing.campaign.paths import PathError, get_path, parse_path
+from safewing.console import clip
 from safewing.pydantic_errors import format_validation_error
 from safewing.quantities import Int, Real
 from safewing.scenario import ScenarioError, deep_merge, load_scenario_dict
@@ -268,8 +268,7 @@ def _refuse_repeats(where: str, values: list[Any], scale: list[float] | None) ->
     for j, v in enumerate(values):
         i = first.setdefault(_level_key(v), j)
         if i != j:
-            shown = repr(v) if len(repr(v)) <= 80 else repr(v)[:77] + "..."
-            what = f"scale {scale[j]!r} (value {shown})" if scale is not None else f"value {shown}"
+            what = f"scale {scale[j]!r} (value {clip(v, 80)})" if scale is not None else f"value {clip(v, 80)}"
             raise CampaignError(f"{where}: {what} is repeated, at [{i}] and [{j}]: identical levels fly identical "
                                 "runs (allowed: distinct levels on an axis)")
 
@@ -313,19 +312,6 @@ def load_campaign(path: str | Path) -> CampaignSpec:
     return parse_campaign(text, source, Path(path).parent)
 
 
-def _file_name_problem(name: str) -> str | None:
-    """Why `name` cannot name a file at all (os.stat raises ValueError or UnicodeEncodeError, not OSError,
-    for these), or None."""
-    shown = repr(name) if len(name) <= 80 else repr(name[:77]) + "..."
-    if "\0" in name:
-        return f"the file name {shown} contains a NUL character"
-    try:
-        os.fsencode(name)
-    except UnicodeEncodeError as exc:
-        return f"the file name {shown} has a character no file name can hold (U+{ord(name[exc.start]):04X})"
-    return None
-
-
 def parse_campaign(text: str, source: str, root: Path) -> CampaignSpec:
     """Campaign YAML text -> frozen CampaignSpec; `root` is where a relative `base` path starts."""
     try:
@@ -349,7 +335,7 @@ def parse_campaign(text: str, source: str, root: Path) -> CampaignSpec:
         raise CampaignError(_format_error(source, exc)) from None
     check_size(spec, source)
     if isinstance(spec.base, str):
-        problem = _file_name_problem(spec.base)
+        problem = yaml_input.file_name_problem(spec.base)
         if problem:
             raise CampaignError(f"{source}: base: {problem} (allowed: the name of a scenario file, relative to "
                                 "the campaign file, or an inline mapping)")

@@ -19,6 +19,7 @@ from typing import Any
 import pandas as pd
 
 from safewing.campaign.spec import CampaignError
+from safewing.console import clip
 
 STORE = "runs.jsonl"
 FROZEN = "campaign.json"
@@ -93,9 +94,9 @@ def _is_index(x: Any) -> bool:
 
 
 _TEXT_COLUMNS = {"status", "safety", "controller", "plant", "worker", "error"}
-_NUMBER_COLUMNS = {"point", "replicate", "min_margin_m", "rms_error_m", "max_abs_error_m", "qp_fallbacks",
-                   "envelope_events", "boundary_clips", "sim_time_s", "wall_time_s", "run_time_s", "seed", "attempts",
-                   "rms_d_error_after_Tc_mps2", "max_d_error_after_Tc_mps2"}
+# every other result column but `success` is a number, and so are the point, the replicate and the observer errors
+_NUMBER_COLUMNS = ({*FIRST_COLUMNS[1:], *RESULT_COLUMNS} - _TEXT_COLUMNS - {"success"}) | {
+    "rms_d_error_after_Tc_mps2", "max_d_error_after_Tc_mps2"}
 _PER_OBSTACLE = re.compile(r"^min_margin_\d+_(m|t_s)$")
 
 
@@ -111,15 +112,10 @@ def row_problem(row: dict) -> str | None:
         if v is None:
             continue
         if key in _TEXT_COLUMNS and not isinstance(v, str):
-            return f"{key}: {_clip(v)} is not text (allowed: a string or null)"
+            return f"{key}: {clip(v)} is not text (allowed: a string or null)"
         if (key in _NUMBER_COLUMNS or _PER_OBSTACLE.match(key)) and not _is_number(v):
-            return f"{key}: {_clip(v)} is not a number (allowed: a number or null)"
+            return f"{key}: {clip(v)} is not a number (allowed: a number or null)"
     return None
-
-
-def _clip(v: Any) -> str:
-    text = repr(v)
-    return text if len(text) <= 60 else text[:57] + "..."
 
 
 class RunStore:
