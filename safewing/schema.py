@@ -501,7 +501,7 @@ class Scenario(Strict):
             if t0 < t1 and not (t0 < T and t1 > 0.0):
                 raise ValueError(f"sensors.gnss_outages_s[{i}]: [{t0:g}, {t1:g}] s lies outside the run "
                                  f"[0, {T:g}) s (duration_s); allowed: a window that overlaps the run")
-        gust = getattr(getattr(self.plant, "wind", None), "gust", None)
+        gust = self.plant.wind.gust if self.plant.kind == "jsbsim" else None  # the point mass has no wind
         if gust is not None and gust.start_s >= T:
             raise ValueError(f"plant.wind.gust.start_s: {gust.start_s:g} s is not before the end of the run "
                              f"(duration_s {T:g} s); allowed: 0 <= start_s < {T:g}")
