@@ -68,6 +68,21 @@ def polar_drag_N(airframe: Airframe, qbar_Pa: float, lift_N: float) -> float:
     return qS * airframe.CD0 + airframe.K_induced * lift_N * lift_N / qS
 
 
+
+def round_ns(x: float) -> float:
+    """round(x, 9), the same double, in a fifth of the time (round with digits goes through a decimal string).
+
+    When x * 1e9 is within 0.25 of an integer k (|x * 1e9| < 2^49, so the product is off by at most 2^-4), k is
+    x rounded to 9 decimals and k / 1e9 the double nearest to it (an IEEE division of exact operands), which is
+    what round(x, 9) returns; anything else goes to round(x, 9) itself.
+    """
+    n = x * 1e9
+    if -5.6e14 < n < 5.6e14:
+        k = round(n)
+        if -0.25 < n - k < 0.25:
+            return k / 1e9
+    return round(x, 9)
+
 class PlantCore:
     """One trimmed sw110 FDM with the inner loops engaged (see the module docstring)."""
 
@@ -158,8 +173,8 @@ class PlantCore:
     @property
     def t_s(self) -> float:
         """Plant time since the start, s (FDM steps times the FDM step, rounded to 1 ns)."""
-        if self._t_step != self.steps:  # round(x, 9) costs about a microsecond: once per FDM step
-            self._t_step, self._t = self.steps, round(self.steps * self.dt_fdm_s, 9)
+        if self._t_step != self.steps:
+            self._t_step, self._t = self.steps, round_ns(self.steps * self.dt_fdm_s)
         return self._t
 
     def state(self) -> BridgeState:

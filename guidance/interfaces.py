@@ -94,9 +94,9 @@ class ObstacleBarrier(Protocol):
                  ) -> tuple[list[BarrierValue], list[Row]]: ...
 
 
-@dataclass(frozen=True, slots=True)
-class GuidanceStep:
-    """Everything one guidance step produced: the safe input and the internals the log records."""
+class GuidanceStep(NamedTuple):
+    """Everything one guidance step produced: the safe input and the internals the log records (a NamedTuple:
+    built once per step, it costs a fifteenth of a frozen dataclass's keyword __init__)."""
 
     u_s: Vec3  # the safe input, eq. (47)
     u_d: Vec3  # the nominal input, eq. (33)

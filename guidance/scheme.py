@@ -200,8 +200,8 @@ class SafeTrackingGuidance:
         relax_used = tuple(self.relax)
         self._update(R, alpha, u_d, u_s, tes)
         self.u_prev = u_s
-        return GuidanceStep(u_s, u_d, lo, hi, status, pd, rho_u, rho_l, relax_used, d_hat_cmd, d_hat_passive, bars,
-                            [k[0] for k in obs_kin], clipped, avoiding, axes, tes)
+        return _new(GuidanceStep, (u_s, u_d, lo, hi, status, pd, rho_u, rho_l, relax_used, d_hat_cmd, d_hat_passive,
+                                   bars, [k[0] for k in obs_kin], clipped, avoiding, axes, tes))
 
     def _track(self, obs: Observation, pd: Vec3, pd_dot: Vec3, pd_ddot: Vec3, R, alpha: Vec3, d_hat: Vec3):
         """PPF bounds (12)-(13) relaxed by lambda (18), transformed error (17), virtual velocity (28) and the

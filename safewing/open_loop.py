@@ -4,7 +4,7 @@ the guidance still runs alongside, so the log keeps every column (observer, erro
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 from guidance.interfaces import GuidanceStep, Observation
 from guidance.model import Vec3
@@ -49,4 +49,4 @@ class OpenLoopGuidance:
         step = self.inner.step(obs)
         u = self.command(obs.t)
         self.inner.u_prev = u
-        return replace(step, u_s=u)
+        return step._replace(u_s=u)

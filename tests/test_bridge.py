@@ -5,6 +5,8 @@ from __future__ import annotations
 import math
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from fdm_bridge.airframe import sw110
 from fdm_bridge.commands import (
@@ -31,7 +33,7 @@ from fdm_bridge.frames import (
 )
 from fdm_bridge.loader import make_fdm, prop
 from fdm_bridge.nominal import load_nominal, shipped_nominal
-from fdm_bridge.plant_core import JSBSimConfig, PlantCore
+from fdm_bridge.plant_core import JSBSimConfig, PlantCore, round_ns
 from fdm_bridge.state import achieved_u
 from fdm_bridge.validation import TARGET_ERROR_FRACTION, step_response
 from fdm_bridge.wind import CosineGust, WindConfig
@@ -333,3 +335,16 @@ def test_envelope_events_count_limited_commands() -> None:
     assert plant.envelope_events == 1
     assert plant.extras()["u_cmd_2"] == pytest.approx(u0[1])
     assert achieved_u(plant.core.state())[1] == pytest.approx(u0[1], rel=0.01)
+
+
+@given(st.integers(min_value=0, max_value=10**8), st.sampled_from([0.005, 0.01, 1 / 300, 1 / 120, 0.02, 0.0025]))
+def test_plant_clock_is_round_to_ns_on_fdm_steps(k: int, dt_s: float) -> None:
+    """The plant's time stamp k dt is round(k dt, 9), bit for bit (the fast path of round_ns)."""
+    assert round_ns(k * dt_s) == round(k * dt_s, 9)
+
+
+@given(st.floats(allow_nan=False, allow_infinity=False))
+def test_round_ns_is_round_9_for_any_float(x: float) -> None:
+    """Away from the FDM grid, near a half nanosecond and beyond 2^49 ns the slow path gives the same double."""
+    assert round_ns(x) == round(x, 9)
+    assert round_ns(5.0000000005) == round(5.0000000005, 9)

@@ -4,7 +4,6 @@ a typed record, and the project's modules import each other without cycles (defe
 from __future__ import annotations
 
 import ast
-import dataclasses
 import inspect
 from pathlib import Path
 
@@ -127,7 +126,7 @@ def test_guidance_step_returns_a_typed_record():
     plant, g, _, _ = build_run(make_scenario(duration_s=1.0))
     step = g.step(plant.observe())
     assert isinstance(step, interfaces.GuidanceStep)
-    assert {f.name for f in dataclasses.fields(step)} >= {"u_s", "u_d", "qp_status", "barriers", "d_hat"}
+    assert set(step._fields) >= {"u_s", "u_d", "qp_status", "barriers", "d_hat"}
     assert not hasattr(g, "last")
-    with pytest.raises(dataclasses.FrozenInstanceError):
+    with pytest.raises(AttributeError):  # read-only: the log and the tests see what the step produced
         step.u_s = (0.0, 0.0, 0.0)

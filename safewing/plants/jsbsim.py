@@ -124,7 +124,7 @@ class JSBSimPlant:
 
         def measure(truth: Observation) -> Measured:
             f, w, V, _ = last[0] = imu_air()
-            return Measured(ImuSample(f, w), V)
+            return _new(Measured, (_new(ImuSample, (f, w)), V))
 
         def aero(airspeed_mps: float, lift_N: float) -> tuple[float, float]:
             qS = last[0][3] * nom.wing_area_m2  # dynamic pressure, Pa; SensorSuite calls measure first, every step

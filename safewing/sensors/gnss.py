@@ -197,7 +197,8 @@ class GnssReceiver:
         if self._noiseless(p):
             n = None
         else:
-            n = self._rng.standard_normal(9)  # always drawn, so an outage changes no other fix
+            # always drawn, so an outage changes no other fix; Python floats (numpy scalars are slower)
+            n = self._rng.standard_normal(9).tolist()
             if self._last_epoch is not None:
                 phi = math.exp(-(t_e - self._last_epoch) / p.pos_gm_tau_s)
                 s = math.sqrt(1.0 - phi * phi)
@@ -212,7 +213,8 @@ class GnssReceiver:
             wv = (p.vel_h_mps, p.vel_h_mps, p.vel_v_mps)
             pos = tuple(x + m + s * w for x, m, s, w in zip(pos, self._gm, wp, n[0:3]))
             vel = tuple(x + s * w for x, s, w in zip(vel, wv, n[3:6]))
-        return GnssFix(t_e, t_rx, tuple(float(x) for x in pos), tuple(float(x) for x in vel),
+        return GnssFix(t_e, t_rx, (float(pos[0]), float(pos[1]), float(pos[2])),
+                       (float(vel[0]), float(vel[1]), float(vel[2])),
                        p.sigma_pos_h_m, p.sigma_pos_v_m, p.vel_h_mps, p.vel_v_mps)
 
 

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -29,8 +29,7 @@ from safewing.sensors.types import GnssFix, ImuSample, NavEstimate
 _new = tuple.__new__  # cheaper than NamedTuple.__new__ in the per-step path
 
 
-@dataclass(frozen=True, slots=True)
-class Measured:
+class Measured(NamedTuple):
     """One step's raw sensor readings (SI; body axes forward-left-up)."""
 
     imu: ImuSample

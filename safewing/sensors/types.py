@@ -8,15 +8,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 from safewing.sensors.bodyframe import Mat9, Vec3, dcm_to_euler
 from safewing.sensors.kf import Cov, predict_cov
 
 
-@dataclass(frozen=True, slots=True)
-class ImuSample:
+class ImuSample(NamedTuple):
     """One IMU reading, body axes (x fwd, y left, z up), Python floats (numpy scalars work but make the
-    filter's step about twice as slow: build with ``tuple(array.tolist())``).
+    filter's step about twice as slow: build with ``tuple(array.tolist())``). A NamedTuple: one per step.
 
     specific_force_b_mps2: f = a - g in body axes; level and unaccelerated it reads (0, 0, +g).
     angular_rate_b_rps: the body's angular velocity relative to ENU, in body axes.
