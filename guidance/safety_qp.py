@@ -7,7 +7,10 @@ becomes ||u_s - u_d|| and the box u_min + m R^-1 d_hat <= u_bar <= u_max + ... b
 
 Per step: (1) if the box clip of u_d already satisfies every row it is the solution (no solver call, most
 steps); (2) if u_d violates a single row and its projection on that row is feasible, that projection is the
-solution (KKT, no solver call); (3) otherwise PIQP's DenseSolver, on the rows as given when they are well scaled
+solution (KKT, no solver call); with `active_set` (the fixedwing controller) a closed-form active-set search
+(guidance/qp_exact.py) then tries the step, and a point it returns satisfies the KKT conditions, so it is the
+optimum (the paper's controllers do without it: their reproduced outputs were computed by PIQP); (3) otherwise
+PIQP's DenseSolver, on the rows as given when they are well scaled
 (`_well_scaled`) and on the conditioned problem (below) when they are not or when PIQP fails on them, each set
 up again whenever the number of rows changes and updated in place otherwise; (4) if PIQP does not report SOLVED,
 a soft QP with one slack s_j >= 0 per barrier row (input box and `hard_rows` kept hard), cost
@@ -33,7 +36,7 @@ import piqp
 
 from guidance.model import Vec3
 from guidance.qp_conditioning import ROW_TOL, Conditioned
-from guidance.qp_exact import maximise_over_polytope, project_onto_polytope
+from guidance.qp_exact import active_set_projection, maximise_over_polytope, project_onto_polytope
 
 Row = tuple[Vec3, float]
 
@@ -43,7 +46,7 @@ class QPStatus(enum.IntEnum):
 
     SKIP = 0  # u_d inside the box and every row satisfied: u_s = u_d
     CLIP = 1  # only the box was active: u_s = clip(u_d)
-    SOLVED = 2  # the hard QP was solved (PIQP, or the single-row KKT projection)
+    SOLVED = 2  # the hard QP was solved (PIQP, the single-row KKT projection or a certified active set)
     SOFT = 3  # the soft QP (slack on the barrier rows, input rows hard); see SafetyQP.last_max_slack
     FAILED = 4  # PIQP solved neither: the deterministic fallback gave u_s (SafetyQP.last_fallback says how)
     BACKUP = 5  # fixedwing controller, PIQP solved neither: the backup manoeuvre (guidance/fixedwing_backup.py)
@@ -98,6 +101,30 @@ def _single_row_solution(u_d: Vec3, rows: list[Row], lo: Vec3, hi: Vec3) -> Vec3
     return u
 
 
+def _box_rows(lo: Vec3, hi: Vec3) -> list[Row]:
+    return [((1.0, 0.0, 0.0), lo[0]), ((0.0, 1.0, 0.0), lo[1]), ((0.0, 0.0, 1.0), lo[2]),
+            ((-1.0, 0.0, 0.0), -hi[0]), ((0.0, -1.0, 0.0), -hi[1]), ((0.0, 0.0, -1.0), -hi[2])]
+
+
+def _active_set_solution(u_d: Vec3, rows: list[Row], lo: Vec3, hi: Vec3, start: tuple[int, ...] = ()
+                         ) -> tuple[Vec3, tuple[int, ...]] | None:
+    """The QP's solution when a closed-form active-set search certifies it (guidance/qp_exact.py), else None.
+
+    The box joins as six rows. A far-away target (see `_bounded_target`) is left to the solver path. The
+    certified point is clipped into the box (it can leave a bound it lies on by a rounding error). Returns it
+    with its active rows (box rows after `rows`), from which the next step's search may start."""
+    if _bounded_target(u_d, lo, hi) is not u_d:
+        return None
+    every = rows + _box_rows(lo, hi)
+    res = active_set_projection(u_d, every, ROW_TOL, start)
+    if res is None and start:  # the last step's rows led nowhere: search from the most broken row instead
+        res = active_set_projection(u_d, every, ROW_TOL)
+    if res is None:
+        return None
+    u, S = res
+    return (min(max(u[0], lo[0]), hi[0]), min(max(u[1], lo[1]), hi[1]), min(max(u[2], lo[2]), hi[2])), S
+
+
 SCALE_LIMIT = 1e6  # rows whose |b|/|a| exceeds this many box diameters, or whose norms differ by more, go conditioned
 
 
@@ -140,9 +167,12 @@ class SafetyQP:
     their shape changes: PIQP's update() with another shape keeps the old problem and answers it)."""
 
     def __init__(self, soft_linear_weight: float = 1e6, soft_quadratic_weight: float = 1e4,
-                 time_solves: bool = False) -> None:
+                 time_solves: bool = False, active_set: bool = False) -> None:
         # no row count: the QP sets itself up again whenever a call brings another shape
         self.time_solves = time_solves
+        self.active_set = active_set  # try the closed-form active-set search before PIQP (step (3))
+        self.active_set_steps = 0  # steps it certified
+        self._active_prev: tuple[int, tuple[int, ...]] = (0, ())  # (row count, active rows) it last certified
         self.solve_times_s: list[float] = []
         self._w1, self._w2 = soft_linear_weight, soft_quadratic_weight
         self._raw = self._hard = self._soft = None
@@ -189,6 +219,13 @@ class SafetyQP:
             self._soft_streak = False
             return uc, (QPStatus.SKIP if uc[0] == u_d[0] and uc[1] == u_d[1] and uc[2] == u_d[2] else QPStatus.CLIP)
         u1 = _single_row_solution(u_d, every, lo, hi)
+        if u1 is None and self.active_set:
+            n, S = self._active_prev
+            res = _active_set_solution(u_d, every, lo, hi, S if n == len(every) else ())
+            if res is not None:
+                u1, S = res
+                self._active_prev = (len(every), S)
+                self.active_set_steps += 1
         if u1 is not None:
             self._soft_streak = False
             return u1, QPStatus.SOLVED

@@ -124,7 +124,9 @@ class SafeTrackingGuidance:
         self.passive: list[Observer] = [make_observer(n, params, params.compare_observer_options.get(n, {}))
                                         for n in params.compare_observers]
         self.barrier = make_barrier(params)
-        self.qp = SafetyQP(time_solves=time_qp)
+        # the fixedwing QP certifies most of its steps in closed form (guidance/qp_exact.py) before calling PIQP;
+        # the paper's controllers keep the path their reproduced outputs were computed with
+        self.qp = SafetyQP(time_solves=time_qp, active_set=params.controller == "fixedwing")
         self.envelope_events = 0
         self.relax = [RelaxationAxis()] * 3
         self.ppf_u: list[PolynomialPerformance] = []

@@ -24,13 +24,14 @@ def test_box_only_is_a_clip():
     assert u == (200.0, 0.0, -100.0) and status == QPStatus.CLIP
 
 
+@pytest.mark.parametrize("active_set", [False, True])  # the paper's QP path and the fixedwing one
 @settings(max_examples=100, deadline=None)
 @given(a=st.lists(st.tuples(unit, unit, unit), min_size=1, max_size=4),
        b=st.lists(st.floats(-20, 20), min_size=4, max_size=4),
        u_d=st.tuples(st.floats(-300, 300), st.floats(-300, 300), st.floats(-300, 300)))
-def test_solution_satisfies_every_row_and_is_optimal(a, b, u_d):
+def test_solution_satisfies_every_row_and_is_optimal(active_set, a, b, u_d):
     rows = [(tuple(x / 5.0 for x in aj), bj) for aj, bj in zip(a, b)]
-    qp = SafetyQP()
+    qp = SafetyQP(active_set=active_set)
     u, status = qp.solve(u_d, rows, LO, HI)
     assert all(LO[i] - 1e-6 <= u[i] <= HI[i] + 1e-6 for i in range(3))
     if status in (QPStatus.SKIP, QPStatus.CLIP, QPStatus.SOLVED):
