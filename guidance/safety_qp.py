@@ -267,12 +267,14 @@ class SafetyQP:
             self._raw_G = np.zeros((k, 3), order="F")
             self._raw_b = np.zeros(k)
             self._raw_inf = np.full(k, np.inf)
+            self._raw_c, self._raw_lo, self._raw_hi = np.empty(3), np.empty(3), np.empty(3)
         G, bvec = self._raw_G, self._raw_b
         for j, (a, b) in enumerate(rows):
             G[j, 0], G[j, 1], G[j, 2] = a
             bvec[j] = b
-        c = -np.asarray(u_d, dtype=float)
-        x_l, x_u = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
+        c, x_l, x_u = self._raw_c, self._raw_lo, self._raw_hi
+        c[0], c[1], c[2] = -u_d[0], -u_d[1], -u_d[2]
+        x_l[:], x_u[:] = lo, hi
         if self._raw_shape != (k,):
             self._raw = self._solver()
             self._raw.setup(np.eye(3), c, None, None, G, bvec, self._raw_inf, x_l, x_u)
@@ -304,14 +306,20 @@ class SafetyQP:
         """The soft QP in (u, s): slack s_j on unit-normal row j costs w2 (|a_j| s_j)^2 + w1 |a_j| s_j, which is
         w2 s_raw^2 + w1 s_raw in the caller's row units (the weighting of the unscaled formulation)."""
         m, k = len(cond.h), cond.n_soft
-        P = np.diag(np.concatenate([np.ones(3), self._w2 * cond.scale ** 2]))
-        c = np.concatenate([-np.asarray(u_d, dtype=float), self._w1 * cond.scale])
-        G = np.zeros((m, 3 + k), order="F")
+        new_shape = self._soft_shape != (m, k)
+        if new_shape:  # the arrays of this shape, their constant parts filled once (a soft streak reuses them)
+            self._sP = np.eye(3 + k)
+            self._sc, self._sxl, self._sxu = np.empty(3 + k), np.zeros(3 + k), np.full(3 + k, np.inf)
+            self._sG = np.zeros((m, 3 + k), order="F")
+            self._sG[:k, 3:] = np.eye(k)
+            self._s_diag = np.arange(3, 3 + k)
+        P, c, G, x_l, x_u = self._sP, self._sc, self._sG, self._sxl, self._sxu
+        P[self._s_diag, self._s_diag] = self._w2 * cond.scale ** 2
+        c[0], c[1], c[2] = -u_d[0], -u_d[1], -u_d[2]
+        c[3:] = self._w1 * cond.scale
         G[:, :3] = cond.G
-        G[:k, 3:] = np.eye(k)
-        x_l = np.concatenate([np.asarray(lo, dtype=float), np.zeros(k)])
-        x_u = np.concatenate([np.asarray(hi, dtype=float), np.full(k, np.inf)])
-        if self._soft_shape != (m, k):
+        x_l[:3], x_u[:3] = lo, hi
+        if new_shape:
             self._soft = self._solver()
             self._soft.setup(P, c, None, None, G, cond.h, np.full(m, np.inf), x_l, x_u)
             self._soft_shape = (m, k)
