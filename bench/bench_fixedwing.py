@@ -3,8 +3,8 @@
     python bench/bench_fixedwing.py [--scenario PATH] [--repeat N]
 
 For each controller the scenario (default: JSBSim Case 3 in light turbulence) is flown `repeat` times, with its
-sensors and navigation filter as `safewing run` flies it, with the guidance's parts timed in place (time.perf_counter around each call, so the numbers include that overhead,
-about 0.1 us per call):
+sensors and navigation filter as `safewing run` flies it, with the guidance's parts timed in place
+(time.perf_counter around each call, so the numbers include that overhead, about 0.1 us per call):
 - barrier: `ObstacleBarrier.evaluate`, the obstacle rows (and, for fixedwing, the side choice when a threat
   becomes active);
 - envelope set: fixedwing only, the hard envelope rows and the input set of the step;

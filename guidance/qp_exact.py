@@ -75,7 +75,8 @@ def _dot(a: Vec3, b: Vec3) -> float:
 
 def _project_on_planes(u_d: Vec3, S: list[Row]) -> tuple[Vec3, list[float]] | None:
     """The point of {u : a_j . u = b_j, j in S} closest to u_d and the multipliers mu of u = u_d + sum mu_j a_j
-    (|S| <= 3; the Gram system G mu = b - A u_d by Cramer's rule); None if the rows are (nearly) dependent."""
+    (|S| <= 3; the Gram system G mu = b - A u_d by Cramer's rule); None if the rows are (nearly) dependent or
+    the point is not finite."""
     r = [b - _dot(a, u_d) for a, b in S]
     if len(S) == 1:
         a = S[0][0]
@@ -101,6 +102,8 @@ def _project_on_planes(u_d: Vec3, S: list[Row]) -> tuple[Vec3, list[float]] | No
     u0, u1, u2 = u_d
     for (a, _), m in zip(S, mu):
         u0, u1, u2 = u0 + m * a[0], u1 + m * a[1], u2 + m * a[2]
+    if u0 - u0 != 0.0 or u1 - u1 != 0.0 or u2 - u2 != 0.0:  # an overflow (a row of denormal size): no answer
+        return None
     return (u0, u1, u2), mu
 
 
