@@ -129,14 +129,13 @@ def active_set_projection(u_d: Vec3, rows: list[Row], tol: float, start: tuple[i
     """argmin ||u - u_d||^2 subject to a_j . u >= b_j for every row (the box given as rows too), when a short
     active-set search certifies it; None otherwise (the caller's solver then takes the step).
 
-    The search (a primal active-set method in closed form): start with the row u_d breaks most, project u_d on
-    the planes of the working rows (at most three: a Gram solve; `start`, e.g. the last step's active rows,
-    replaces the first row when it is given), drop the row with the most negative
-    multiplier, else add the row the projection breaks most, until a projection breaks no row (within `tol`,
-    in the rows' own units) with every multiplier >= 0. That is the KKT system of a strictly convex problem, so
-    what this returns, (u, the active rows), is the unique optimum, up to rounding: wherever the search
-    started. Dependent working rows, a fourth active row or
-    more than `max_projections` projections end the search with None, and so does a broken zero row.
+    The search (a primal active-set method in closed form): start with the row u_d breaks most (or with `start`,
+    e.g. the last step's active rows), project u_d on the planes of the working rows (at most three: a Gram
+    solve), drop the row with the most negative multiplier, else add the row the projection breaks most, until a
+    projection breaks no row (within `tol`, in the rows' own units) with every multiplier >= 0. That is the KKT
+    system of a strictly convex problem, so what this returns, (u, the active rows), is the unique optimum up to
+    rounding, wherever the search started. Dependent working rows, a fourth active row, a broken zero row or more
+    than `max_projections` projections end the search with None.
     """
     k = _most_violated(u_d, rows, tol)
     if k is None:

@@ -10,9 +10,9 @@ steps); (2) if u_d violates a single row and its projection on that row is feasi
 solution (KKT, no solver call); with `active_set` (the fixedwing controller) a closed-form active-set search
 (guidance/qp_exact.py) then tries the step, and a point it returns satisfies the KKT conditions, so it is the
 optimum (the paper's controllers do without it: their reproduced outputs were computed by PIQP); (3) otherwise
-PIQP's DenseSolver, on the rows as given when they are well scaled
-(`_well_scaled`) and on the conditioned problem (below) when they are not or when PIQP fails on them, each set
-up again whenever the number of rows changes and updated in place otherwise; (4) if PIQP does not report SOLVED,
+PIQP's DenseSolver, on the rows as given when they are well scaled (`_well_scaled`) and on the conditioned
+problem (below) when they are not or when PIQP fails on them, each set up again whenever the number of rows
+changes and updated in place otherwise; (4) if PIQP does not report SOLVED,
 a soft QP with one slack s_j >= 0 per barrier row (input box and `hard_rows` kept hard), cost
 ||u - u_d||^2 + sum_j |a_j|^2 w2 s_j^2 + |a_j| w1 s_j, which returns the hard solution whenever one exists; (5)
 if that fails too, the deterministic fallback of `_fallback` (exact enumeration, guidance/qp_exact.py). No
