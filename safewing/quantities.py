@@ -61,6 +61,10 @@ Vec3 = Annotated[tuple[Real, Real, Real], BeforeValidator(_three)]
 Vec3In = Vec3  # three numbers; a list of another length says so in one line
 PositiveFloat = Annotated[Real, Field(gt=0)]
 NonNegative = Annotated[Real, Field(ge=0)]
+MIN_MASS_KG = 1e-3
+#: a mass, at least a gram: 1e-300 kg passed as positive and overflowed u/m at t = 0 (a `diverged` run, not a
+#: refused file); a gram is far below any airframe, as 1e9 is far above (the guards of the module docstring)
+Mass = Annotated[Real, Field(ge=MIN_MASS_KG)]
 
 
 class Strict(BaseModel):

@@ -17,6 +17,7 @@ from guidance.trajectories import FigureEight, Helix, Line
 from safewing.quantities import (  # noqa: F401
     AxisValue,
     Int,
+    Mass,
     NonNegative,
     PositiveAxis,
     PositiveFloat,
@@ -80,7 +81,7 @@ class PolarDrag(Strict):
 
 class PointMassPlantCfg(Strict):
     kind: Literal["pointmass"]
-    mass_kg: PositiveFloat
+    mass_kg: Mass
     drag: Annotated[Union[QuadraticDrag, PolarDrag], Field(discriminator="kind")]
     disturbances: Disturbances = Disturbances()
     substeps: Annotated[Int, Field(ge=1, le=1000)] = 1
@@ -132,7 +133,7 @@ class NominalOverridesCfg(Strict):
     """Numbers of the guidance's and the inner loops' nominal airframe model (aircraft/sw110/nominal.yaml) that
     differ from the shipped ones, which equal the plant's: a model-mismatch study (docs/sensors.md)."""
 
-    mass_kg: PositiveFloat | None = None
+    mass_kg: Mass | None = None
     wing_area_m2: PositiveFloat | None = None
     CD0: PositiveFloat | None = None
     K: PositiveFloat | None = None
@@ -390,7 +391,7 @@ class GuidanceCfg(Strict):
     rcbf_d_bar_mps2: Annotated[Real, Field(ge=0)] = 0.0
     envelope: EnvelopeCfg | None = None
     fixedwing: FixedWingCfg = FixedWingCfg()
-    model_mass_kg: PositiveFloat | None = None  # the guidance's model mass; None = the plant's (no mismatch)
+    model_mass_kg: Mass | None = None  # the guidance's model mass; None = the plant's (no mismatch)
     drag_scale: PositiveFloat = 1.0  # the guidance's drag estimate = drag_scale x the plant's drag value
     # the observer's nominal model of the inner loops (erratum E14): first-order lags, s, on [T, L cos phi,
     # L sin phi] between the commanded and the acting input; 0 = the command acts at once (the paper's model)

@@ -149,6 +149,7 @@ NUMBERS = [
     ("guidance.u_max", "[.inf, 150, 100]", "guidance.u_max[0]", "finite"),
     ("guidance.u_max", "[1e300, 150, 100]", "guidance.u_max[0]", "out of range"),
     ("plant.mass_kg", "1e308", "plant.mass_kg", "out of range"),
+    ("plant.mass_kg", "1e-300", "plant.mass_kg", "greater than or equal to 0.001"),  # overflowed u/m at t = 0
     ("plant.disturbances.dx", "[{amplitude: .inf, omega_radps: 1}]", "plant.disturbances.dx[0].amplitude", "finite"),
     ("plant.disturbances.bias", "{dV: .inf}", "plant.disturbances.bias.dV", "finite"),
     ("guidance.ptdo.gamma", "true", "guidance.ptdo.gamma", "not true/false"),
