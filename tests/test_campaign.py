@@ -156,7 +156,7 @@ BAD = [
     ({"random": {"plant.mass_kg": {"dist": "gamma", "k": 1}}}, "random.plant.mass_kg: dist must be one of"),
     ({"random": {"plant.mass_kg": {"dist": "uniform", "low": 2, "high": 1}}}, "needs low < high"),
     ({"random": {"plant.mass_kg": {"dist": "uniform", "low": -2, "high": 1}}},
-     "random.plant.mass_kg: value -2.0: plant.mass_kg: Input should be greater than 0"),
+     "random.plant.mass_kg: value -2.0: plant.mass_kg: Input should be greater than or equal to 0.001"),
     ({"grid": {"seed": list(range(11))}, "runs_per_point": 1000}, "has 11000 runs (11 x 1000), more than the limit"),
     ({"frobnicate": 1}, "frobnicate: unknown key"),
     ({"max_runs": 2_000_000}, "max_runs: Input should be less than or equal to 1000000, got 2000000"),
