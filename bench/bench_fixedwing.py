@@ -68,7 +68,7 @@ def fly(sc) -> tuple[dict, float, float, str, tuple[int, int]]:
         for _ in range(steps):
             run()
         alone = time.perf_counter() - t0
-    return per, res.wall_time_s, alone, res.status.value, (g.qp.active_set_steps, g.qp.piqp_step_count)
+    return per, res.wall_time_s, alone, res.status.value, (g.qp.active_set_steps, len(g.qp.piqp_steps))
 
 
 def main() -> None:

@@ -68,7 +68,6 @@ def polar_drag_N(airframe: Airframe, qbar_Pa: float, lift_N: float) -> float:
     return qS * airframe.CD0 + airframe.K_induced * lift_N * lift_N / qS
 
 
-
 def round_ns(x: float) -> float:
     """round(x, 9), the same double, in a fifth of the time (round with digits goes through a decimal string).
 
@@ -82,6 +81,7 @@ def round_ns(x: float) -> float:
         if -0.25 < n - k < 0.25:
             return k / 1e9
     return round(x, 9)
+
 
 class PlantCore:
     """One trimmed sw110 FDM with the inner loops engaged (see the module docstring)."""

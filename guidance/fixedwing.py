@@ -30,19 +30,15 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import NamedTuple
 
-from guidance.model import Mat3, Vec3, mat_T_vec
+from guidance.model import Mat3, Vec3, dot, mat_T_vec
 
 Row = tuple[Vec3, float]
 _new = tuple.__new__  # cheaper than NamedTuple.__new__ in the per-step path
 _EPS_W2 = 1e-6  # |w|^2 below this (m^2/s^2): no relative motion, no prediction
 
 
-def _dot(a: Vec3, b: Vec3) -> float:
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-
-
 def _unit(a: Vec3) -> Vec3 | None:
-    n = math.sqrt(_dot(a, a))
+    n = math.sqrt(dot(a, a))
     return None if n == 0.0 else (a[0] / n, a[1] / n, a[2] / n)
 
 
@@ -102,7 +98,7 @@ def choose_side(enc: Encounter, authority: Callable[[Vec3], float], n: int = 24,
     best, best_j = None, 0.0
     tt = 0.5 * enc.t_star_s * enc.t_star_s
     for s in side_candidates(enc.w, n):
-        j = _dot(s, enc.m) + tt * authority(s)
+        j = dot(s, enc.m) + tt * authority(s)
         if best is None or j > best_j + tol * (1.0 + abs(best_j)):
             best, best_j = s, j
     return best
@@ -128,12 +124,12 @@ def hold_side(side: HeldSide, enc: Encounter, choose: Callable[[], Vec3], min_mi
     s = side.s
     wh = _unit(enc.w)
     if wh is not None:  # keep it perpendicular to w (w turns as the aircraft manoeuvres)
-        k = _dot(s, wh)
+        k = dot(s, wh)
         s2 = _unit((s[0] - k * wh[0], s[1] - k * wh[1], s[2] - k * wh[2]))
         if s2 is not None:
             s = s2
-    mm = math.sqrt(_dot(enc.m, enc.m))
-    if mm >= min_miss_m and _dot(enc.m, s) > 0.0:
+    mm = math.sqrt(dot(enc.m, enc.m))
+    if mm >= min_miss_m and dot(enc.m, s) > 0.0:
         s = (enc.m[0] / mm, enc.m[1] / mm, enc.m[2] / mm)
     side.s = s
     return s
@@ -162,13 +158,13 @@ def miss_row(enc: Encounter, s: Vec3, h: float, R: Mat3, mass_kg: float, alpha: 
 
     h' = s . w + t* s . (R u / m + alpha + d - a_j); s . w is zero while t* > 0 (s is perpendicular to w) and
     is the whole derivative when t* = 0 (receding: the row has no input and only says whether it holds)."""
-    sw = _dot(s, enc.w)
+    sw = dot(s, enc.w)
     t = enc.t_star_s
     if t <= 0.0:
         return (0.0, 0.0, 0.0), -kappa * h - sw
     a = mat_T_vec(R, s)
     rest = (alpha[0] + d_hat[0] - a_j[0], alpha[1] + d_hat[1] - a_j[1], alpha[2] + d_hat[2] - a_j[2])
-    b = -(kappa * h + sw) / t - _dot(s, rest) + robust
+    b = -(kappa * h + sw) / t - dot(s, rest) + robust
     return (a[0] / mass_kg, a[1] / mass_kg, a[2] / mass_kg), b
 
 
@@ -248,7 +244,7 @@ class FixedWingBarrier:
             sd = hold_side(side, enc, lambda enc=enc, ao=ao: self._choose(ctx, enc, ao), P.min_miss_m)
             self.active[j] = True
             # D holds the buffer for tracking and gusts; the estimate's own uncertainty along the side comes on top
-            h = _dot(sd, enc.m) - D - P.nav_sigma_k * sigma_along(sd, ctx.pos_sigma_m)
+            h = dot(sd, enc.m) - D - P.nav_sigma_k * sigma_along(sd, ctx.pos_sigma_m)
             kappa = gain(h, enc.t_star_s, P.k_per_s, P.c_pt, P.kappa_cap)
             robust = robust_term(enc.t_star_s, kappa, P.gamma, P.Tc_s, P.c2)
             rows.append(miss_row(enc, sd, h, ctx.R, ctx.mass_kg, ctx.alpha, ctx.d_hat, ao, kappa, robust))
@@ -263,7 +259,7 @@ class FixedWingBarrier:
             return choose_side(enc, lambda _s: 0.0, self.params.n_sides)
         rest = (ctx.alpha[0] + ctx.d_hat[0] - a_j[0], ctx.alpha[1] + ctx.d_hat[1] - a_j[1],
                 ctx.alpha[2] + ctx.d_hat[2] - a_j[2])
-        return choose_side(enc, lambda s: self.authority(ctx, s) + _dot(s, rest), self.params.n_sides)
+        return choose_side(enc, lambda s: self.authority(ctx, s) + dot(s, rest), self.params.n_sides)
 
     def committed_sides(self) -> list[tuple[int, Vec3]]:
         """(obstacle index, side) of every active threat."""

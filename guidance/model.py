@@ -31,6 +31,11 @@ def rotation_R(theta: float, psi: float) -> Mat3:
     )
 
 
+def dot(a: Vec3, b: Vec3) -> float:
+    """a . b for 3-tuples."""
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
 def mat_vec(R: Mat3, u: Vec3) -> Vec3:
     """R u for a 3x3 tuple matrix."""
     r0, r1, r2 = R

@@ -14,10 +14,10 @@ import math
 
 import numpy as np
 
-_DET_TOL = 1e-12  # Gram determinants below this (unit rows) are treated as dependent sets
+from guidance.interfaces import Row
+from guidance.model import Vec3, dot
 
-Vec3 = tuple[float, float, float]
-Row = tuple[Vec3, float]  # a . u >= b
+_DET_TOL = 1e-12  # Gram determinants below this (unit rows) are treated as dependent sets
 
 
 def _tolerance(b: np.ndarray) -> float:
@@ -69,29 +69,25 @@ def maximise_over_polytope(c: np.ndarray, A: np.ndarray, b: np.ndarray) -> tuple
     return best
 
 
-def _dot(a: Vec3, b: Vec3) -> float:
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-
-
 def _project_on_planes(u_d: Vec3, S: list[Row]) -> tuple[Vec3, list[float]] | None:
     """The point of {u : a_j . u = b_j, j in S} closest to u_d and the multipliers mu of u = u_d + sum mu_j a_j
     (|S| <= 3; the Gram system G mu = b - A u_d by Cramer's rule); None if the rows are (nearly) dependent or
     the point is not finite."""
-    r = [b - _dot(a, u_d) for a, b in S]
+    r = [b - dot(a, u_d) for a, b in S]
     if len(S) == 1:
         a = S[0][0]
-        mu = [r[0] / _dot(a, a)]
+        mu = [r[0] / dot(a, a)]
     elif len(S) == 2:
         a1, a2 = S[0][0], S[1][0]
-        g11, g12, g22 = _dot(a1, a1), _dot(a1, a2), _dot(a2, a2)
+        g11, g12, g22 = dot(a1, a1), dot(a1, a2), dot(a2, a2)
         det = g11 * g22 - g12 * g12
         if det <= _DET_TOL * g11 * g22:
             return None
         mu = [(r[0] * g22 - r[1] * g12) / det, (r[1] * g11 - r[0] * g12) / det]
     else:
         a1, a2, a3 = S[0][0], S[1][0], S[2][0]
-        g11, g12, g13 = _dot(a1, a1), _dot(a1, a2), _dot(a1, a3)
-        g22, g23, g33 = _dot(a2, a2), _dot(a2, a3), _dot(a3, a3)
+        g11, g12, g13 = dot(a1, a1), dot(a1, a2), dot(a1, a3)
+        g22, g23, g33 = dot(a2, a2), dot(a2, a3), dot(a3, a3)
         c11, c12, c13 = g22 * g33 - g23 * g23, g13 * g23 - g12 * g33, g12 * g23 - g13 * g22
         det = g11 * c11 + g12 * c12 + g13 * c13
         if det <= _DET_TOL * g11 * g22 * g33:

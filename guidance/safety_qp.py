@@ -180,8 +180,7 @@ class SafetyQP:
         self._hard_shape: tuple[int, ...] | None = None
         self._soft_shape: tuple[int, ...] | None = None
         self._soft_streak = False  # the previous QP needed the soft fallback
-        self.piqp_steps: list[int] = []  # indices (solve calls) that needed PIQP, for the benchmark (time_solves)
-        self.piqp_step_count = 0  # calls that needed PIQP
+        self.piqp_steps: list[int] = []  # indices (solve calls) that needed PIQP, for the benchmarks
         self._calls = 0
         self.piqp_failures = 0  # PIQP solves (hard or soft) that did not report SOLVED
         self.last_max_slack = 0.0  # largest slack of the last soft solution, in the caller's row units
@@ -230,9 +229,7 @@ class SafetyQP:
         if u1 is not None:
             self._soft_streak = False
             return u1, QPStatus.SOLVED
-        self.piqp_step_count += 1
-        if self.time_solves:
-            self.piqp_steps.append(self._calls - 1)
+        self.piqp_steps.append(self._calls - 1)
         u_d = _bounded_target(u_d, lo, hi)
         cond = Conditioned(rows, hard_rows, lo, hi)
         if cond.n_kept == 0:  # only rows no input can help (zero normal) were violated

@@ -345,6 +345,11 @@ def test_plant_clock_is_round_to_ns_on_fdm_steps(k: int, dt_s: float) -> None:
 
 @given(st.floats(allow_nan=False, allow_infinity=False))
 def test_round_ns_is_round_9_for_any_float(x: float) -> None:
-    """Away from the FDM grid, near a half nanosecond and beyond 2^49 ns the slow path gives the same double."""
+    """Away from the FDM grid and beyond 2^49 ns the slow path gives the same double."""
     assert round_ns(x) == round(x, 9)
-    assert round_ns(5.0000000005) == round(5.0000000005, 9)
+
+
+@pytest.mark.parametrize("x", [5.0000000005, 5.0000000015, -2.0000000005, 0.0000000005, 6e5 + 0.0000000005])
+def test_round_ns_near_a_half_nanosecond(x: float) -> None:
+    """Where x * 1e9 is near a tie the fast path must not decide: the same double as round(x, 9)."""
+    assert round_ns(x) == round(x, 9)
